@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+project(triflock VERSION 0.1.0 LANGUAGES CXX C ASM)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TRIFLOCK_BUILD_TESTS "Build the test suite" ON)
+option(TRIFLOCK_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+
+find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(TRIFLOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# --- controller core: freestanding (no heap, no exceptions, no RTTI, no I/O)
+file(GLOB TRIFLOCK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(triflock_core STATIC ${TRIFLOCK_CORE_SOURCES})
+target_include_directories(triflock_core PUBLIC include)
+target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
+
+# --- simulator
+file(GLOB TRIFLOCK_SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)
+add_library(triflock_sim STATIC ${TRIFLOCK_SIM_SOURCES})
+target_link_libraries(triflock_sim PUBLIC triflock_core Threads::Threads)
+target_compile_options(triflock_sim PRIVATE ${TRIFLOCK_WARNINGS})
+
+# --- scenario format 1
+file(GLOB TRIFLOCK_SCENARIO_SOURCES CONFIGURE_DEPENDS src/scenario/*.cpp)
+add_library(triflock_scenario STATIC ${TRIFLOCK_SCENARIO_SOURCES})
+target_link_libraries(triflock_scenario PUBLIC triflock_sim yaml-cpp fmt::fmt)
+target_compile_options(triflock_scenario PRIVATE ${TRIFLOCK_WARNINGS})
+
+# --- output writers and the report
+include(cmake/report_template.cmake OPTIONAL)
+file(GLOB TRIFLOCK_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
+add_library(triflock_io STATIC ${TRIFLOCK_IO_SOURCES} ${TRIFLOCK_REPORT_SOURCES})
+target_link_libraries(triflock_io PUBLIC triflock_scenario nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_options(triflock_io PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${TRIFLOCK_WARNINGS}>)
+
+# --- command line
+file(GLOB TRIFLOCK_APP_SOURCES CONFIGURE_DEPENDS apps/triflock/*.cpp)
+add_executable(triflock ${TRIFLOCK_APP_SOURCES})
+target_link_libraries(triflock PRIVATE triflock_io CLI11::CLI11)
+target_compile_options(triflock PRIVATE ${TRIFLOCK_WARNINGS})
+
+if(TRIFLOCK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TRIFLOCK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

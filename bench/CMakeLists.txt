@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB TRIFLOCK_BENCH_SOURCES CONFIGURE_DEPENDS *.cpp)
+if(TRIFLOCK_BENCH_SOURCES)
+  add_executable(triflock_microbench ${TRIFLOCK_BENCH_SOURCES})
+  target_link_libraries(triflock_microbench PRIVATE triflock_io benchmark::benchmark)
+endif()

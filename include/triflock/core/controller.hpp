@@ -1,0 +1,152 @@
+// The per-UAV flocking controller: grid making, cost estimation, EPBHA,
+// formation keeping and leader-to-follower messaging (docs/algorithm.md).
+//
+// A controller is a pure step function over its own state, in the style of an
+// on-board flight controller:
+//   ControllerStep(params, state, input, output)
+// `params` never changes during a flight; `state` is the only memory (a few
+// dozen bytes, no pointers into it are kept); `input` carries this tick's
+// position estimate, the six proximity readings and the received messages.
+// No heap, no exceptions, no I/O, no clock, no globals.
+#pragma once
+
+#include <cstdint>
+
+#include "triflock/core/formation.hpp"
+#include "triflock/core/message.hpp"
+#include "triflock/core/types.hpp"
+
+namespace triflock::core {
+
+// What a UAV is doing, as written in trajectory.csv.
+enum class Mode : std::uint8_t {
+  kCruise = 0,       // free-space cost descent
+  kAvoidEasy = 1,    // single-sided obstacle: side-step / follow along it
+  kAvoidMedium = 2,  // partition (Pi / Gamma): pass over it
+  kAvoidHard = 3,    // one-side-open box: back out diagonally
+  kWait = 4,         // follower at its slot with no new message: hover
+  kBoost = 5,        // follower catching up at boosted speed
+  kLayered = 6,      // in a narrow passage, on this UAV's altitude layer
+  kDone = 7,         // goal reached, holding
+};
+inline constexpr int kModeCount = 8;
+const char* ModeName(Mode mode);
+
+// Search plane of the planner (the paper's 3D-to-two-planes split).
+enum class Phase : std::uint8_t { kXY = 0, kYZ = 1 };
+
+// Sensor reading meaning "nothing inside the cone within range".
+inline constexpr double kNoReading = -1.0;
+
+struct SensorReadings {
+  // m, distance from the UAV centre to the nearest obstacle point inside each
+  // cone (index = Dir), or kNoReading. NaN readings are treated as nothing and
+  // counted as faults.
+  double range_m[kDirCount] = {kNoReading, kNoReading, kNoReading,
+                               kNoReading, kNoReading, kNoReading};
+};
+
+// Fixed parameters of one UAV's controller; the controller never mutates them.
+struct ControllerParams {
+  std::int32_t id = 0;
+  // planner
+  double step_m = 0.1;                   // lattice step d
+  double weights[3] = {4.0, 2.0, 2.0};   // A, B, C of the coordinate cost
+  double accuracy_m = 0.1;               // a goal is reached within this distance
+  double sensor_range_m = 0.5;           // S_d: a reading at or below it is "active"
+  double keep_out_m = 0.15;              // a reading below it makes the UAV back away first
+  // vehicle
+  double speed_mps = 0.5;
+  double boost = 2.0;                    // follower catch-up speed factor
+  // formation
+  std::int32_t leader = -1;              // -1: the team leader
+  Vec3 slot_offset;                      // m, this UAV's slot relative to its leader
+  double spacing_m = 1.0;                // I_d
+  double slot_tolerance_m = 0.25;
+  double layer_offset_m = 0.0;           // altitude offset of this UAV's layer in narrow passages
+  bool relays = false;                   // true when this UAV leads followers of its own
+  // mission (caller-owned storage, read only)
+  const Vec3* waypoints = nullptr;       // the team's waypoints; the last is the team goal
+  std::int32_t waypoint_count = 0;
+  bool has_individual_goal = false;
+  Vec3 individual_goal;
+  double depart_time_s = 0.0;            // team leader: hover until then (followers assemble)
+  double dissolve_repeat_s = 1.0;        // dissolve beacon period after the team goal
+};
+
+// EPBHA maneuver in progress.
+enum class Maneuver : std::uint8_t {
+  kNone = 0,
+  kFollow = 1,   // Bug-style boundary following until closer than the hit point
+  kClimb = 2,    // medium: leave the plane until the way ahead is clear
+  kCross = 3,    // medium: cross above the obstacle
+  kBackOut = 4,  // hard: back out diagonally until clear
+};
+
+// The whole memory of one controller (O(1), no pointers).
+struct ControllerState {
+  Vec3 target;                  // m, current commanded lattice coordinate
+  Vec3 origin;                  // m, the coordinate the current move started from
+  Mode mode = Mode::kWait;
+  Phase phase = Phase::kXY;
+  bool started = false;
+  bool dissolved = false;       // the formation has dissolved (team goal reached)
+  bool boosting = false;
+  bool goal_reached = false;    // this UAV's final goal (or slot after dissolve) reached
+  bool in_narrow = false;       // left and right sensors both active at the last decision
+  std::int32_t waypoint = 0;    // team leader: index of the current waypoint
+  // follower
+  bool has_leader_position = false;
+  Vec3 leader_position;         // m, last position received from the leader
+  std::uint32_t leader_sequence = 0;
+  bool waited = false;          // hovered at the slot since the last message
+  // phase-held coordinates
+  double hold_z = 0.0;          // m, XY-phase altitude
+  double hold_x = 0.0;          // m, YZ-phase x
+  // EPBHA memory
+  Maneuver maneuver = Maneuver::kNone;
+  Mode maneuver_mode = Mode::kAvoidEasy;  // obstacle class that started the maneuver
+  Dir heading = Dir::kFront;    // follow / cross direction
+  Dir blocked = Dir::kFront;    // the goal direction that was blocked
+  std::int8_t side = 1;         // follow: +1 obstacle counter-clockwise of heading, -1 clockwise
+  std::int16_t commit = 0;      // steps to keep the current heading
+  std::int16_t counter = 0;     // steps in the current maneuver
+  std::int16_t narrow_exit = 0; // decisions since the narrow passage was left
+  Vec3 hit_point;               // m, where the current follow began
+  double best_cost = 0.0;       // lowest goal cost seen for the current goal
+  std::int32_t stall = 0;       // decisions without improving best_cost
+  // messaging
+  std::uint32_t sequence = 0;   // sequence number of the next message
+  double next_beacon_s = 0.0;
+  // fault counters
+  std::uint32_t nan_readings = 0;
+};
+
+struct ControllerInput {
+  double time_s = 0.0;
+  Vec3 position;                   // m, the UAV's own position estimate
+  SensorReadings sensors;
+  const Message* inbox = nullptr;  // messages received since the last tick
+  std::int32_t inbox_count = 0;
+};
+
+struct ControllerOutput {
+  Vec3 target;                // m, where to fly now
+  double speed_mps = 0.0;     // at most this fast
+  Mode mode = Mode::kWait;
+  bool send = false;          // broadcast `message` to this UAV's followers
+  Message message;
+  bool in_narrow = false;     // inside a narrow passage (for flow-rate accounting)
+  bool decided = false;       // a new lattice coordinate was chosen this tick
+};
+
+// Sets up the state of a UAV hovering at `start`.
+void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState* state);
+
+// One controller tick. Decides a new lattice coordinate when the UAV has
+// reached its current one; otherwise keeps flying (with a safety reflex when an
+// unseen obstacle appears close in the direction of travel).
+void ControllerStep(const ControllerParams& params, ControllerState* state,
+                    const ControllerInput& input, ControllerOutput* output);
+
+}  // namespace triflock::core

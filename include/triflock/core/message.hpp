@@ -1,0 +1,36 @@
+// One-way leader-to-follower radio messages and their wire format.
+//
+// A message is at most kMaxMessageBytes (it must fit one Crazyflie radio
+// packet of 30 bytes payload). Encoding is little-endian and fixed-size.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "triflock/core/types.hpp"
+
+namespace triflock::core {
+
+enum class MessageKind : std::uint8_t {
+  kPosition = 1,  // the sender's new lattice coordinate (its followers' reference)
+  kDissolve = 2,  // the team goal is reached: the formation dissolves
+};
+
+struct Message {
+  MessageKind kind = MessageKind::kPosition;
+  std::uint32_t sender = 0;    // UAV id of the sender
+  std::uint32_t sequence = 0;  // per-sender counter, to ignore stale or repeated messages
+  float position[3] = {0, 0, 0};  // m, world frame
+};
+
+inline constexpr std::size_t kMaxMessageBytes = 30;
+inline constexpr std::size_t kMessageBytes = 1 + 4 + 4 + 3 * 4;  // kind, sender, sequence, xyz
+static_assert(kMessageBytes <= kMaxMessageBytes, "a message must fit a Crazyflie radio packet");
+
+// Writes the wire form of `message` into out[0..kMessageBytes). Returns kMessageBytes.
+std::size_t EncodeMessage(const Message& message, std::uint8_t* out);
+// Reads a message from in[0..size). Returns false (and leaves *message alone)
+// when the bytes are not a valid message.
+bool DecodeMessage(const std::uint8_t* in, std::size_t size, Message* message);
+
+}  // namespace triflock::core

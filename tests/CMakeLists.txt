@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB TRIFLOCK_TEST_SOURCES CONFIGURE_DEPENDS core/*.cpp sim/*.cpp scenario/*.cpp io/*.cpp e2e/*.cpp)
+add_executable(triflock_tests ${TRIFLOCK_TEST_SOURCES})
+target_link_libraries(triflock_tests PRIVATE triflock_io GTest::gtest GTest::gtest_main)
+target_compile_definitions(triflock_tests PRIVATE
+  TRIFLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRIFLOCK_BINARY="$<TARGET_FILE:triflock>")
+add_dependencies(triflock_tests triflock)
+gtest_discover_tests(triflock_tests DISCOVERY_TIMEOUT 60)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/browser/CMakeLists.txt)
+  add_subdirectory(browser)
+endif()
