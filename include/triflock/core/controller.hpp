@@ -54,7 +54,8 @@ struct ControllerParams {
   double weights[3] = {4.0, 2.0, 2.0};   // A, B, C of the coordinate cost
   double accuracy_m = 0.1;               // a goal is reached within this distance
   double sensor_range_m = 0.5;           // S_d: a reading at or below it is "active"
-  double keep_out_m = 0.15;              // a reading below it makes the UAV back away first
+  double clearance_m = 0.15;             // a move is blocked when it would leave less than this
+  double keep_out_m = 0.125;             // a reading below it makes the UAV back away first
   // vehicle
   double speed_mps = 0.5;
   double boost = 2.0;                    // follower catch-up speed factor
@@ -99,7 +100,6 @@ struct ControllerState {
   bool has_leader_position = false;
   Vec3 leader_position;         // m, last position received from the leader
   std::uint32_t leader_sequence = 0;
-  bool waited = false;          // hovered at the slot since the last message
   // phase-held coordinates
   double hold_z = 0.0;          // m, XY-phase altitude
   double hold_x = 0.0;          // m, YZ-phase x
@@ -112,6 +112,9 @@ struct ControllerState {
   std::int16_t commit = 0;      // steps to keep the current heading
   std::int16_t counter = 0;     // steps in the current maneuver
   std::int16_t narrow_exit = 0; // decisions since the narrow passage was left
+  bool layered = false;         // flying on this UAV's passage layer
+  std::int16_t hold_ticks = 0;  // ticks to hover after an aborted move (deterministic back-off)
+  std::int16_t pre_turn = 0;    // follow: steps to go on before turning round a lost corner
   Vec3 hit_point;               // m, where the current follow began
   double best_cost = 0.0;       // lowest goal cost seen for the current goal
   std::int32_t stall = 0;       // decisions without improving best_cost
@@ -138,6 +141,8 @@ struct ControllerOutput {
   Message message;
   bool in_narrow = false;     // inside a narrow passage (for flow-rate accounting)
   bool decided = false;       // a new lattice coordinate was chosen this tick
+  bool dissolved = false;     // the formation has dissolved for this UAV
+  bool goal_reached = false;  // this UAV's final goal (or held slot) is reached
 };
 
 // Sets up the state of a UAV hovering at `start`.

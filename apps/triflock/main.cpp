@@ -1,0 +1,193 @@
+// triflock: the command line (SPEC section 6). Parses arguments and calls the
+// library; nothing else lives here.
+//
+// Exit status: 0 mission accomplished, 1 the run finished but the mission
+// failed, 2 bad input or usage, 130 interrupted.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "triflock/io/bench.hpp"
+#include "triflock/io/plot.hpp"
+#include "triflock/io/run_output.hpp"
+#include "triflock/scenario/scenario.hpp"
+#include "triflock/sim/simulation.hpp"
+#include "triflock/sim/world.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kExitAccomplished = 0;
+constexpr int kExitFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+std::atomic<int> g_signal{0};  // the one process-wide flag a signal handler may touch
+extern "C" void OnSignal(int sig) { g_signal.store(sig); }
+
+struct RunArgs {
+  std::string scenario;
+  std::string out_dir;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false;
+};
+
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled), start_(Clock::now()) {}
+  void Update(double sim_t, double max_t) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double speed = wall > 0 ? sim_t / wall : 0.0;
+    const double frac = max_t > 0 ? sim_t / max_t : 1.0;
+    const int width = 30;
+    const int filled = static_cast<int>(frac * width);
+    const double eta = speed > 0 ? (max_t - sim_t) / speed : 0.0;
+    std::fprintf(stderr, "\r[%s%s] %6.1f / %.0f s  %7.0fx real time  ETA %5.1f s ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), sim_t, max_t, speed, eta);
+    std::fflush(stderr);
+  }
+  void Done() {
+    if (enabled_) std::fprintf(stderr, "\r%*s\r", 90, "");
+  }
+
+ private:
+  bool enabled_;
+  Clock::time_point start_;
+  Clock::time_point last_{};
+};
+
+int Run(const RunArgs& args) {
+  triflock::scenario::LoadOptions options;
+  options.overrides = args.sets;
+  options.seed = args.seed;
+  const triflock::sim::WorldDef def = triflock::scenario::LoadScenarioFile(args.scenario, options);
+  const triflock::sim::World world = triflock::sim::BuildWorld(def);
+  const fs::path dir = args.out_dir.empty() ? fs::path("runs") / def.name : fs::path(args.out_dir);
+  fs::create_directories(dir);
+  // a folder reused from an earlier run must not keep its old results
+  for (const char* name : {"metrics.json", "trajectory.csv", "events.jsonl", "timeseries.csv",
+                           "scenario.resolved.yaml", "report.html"}) {
+    std::error_code ec;
+    fs::remove(dir / name, ec);
+  }
+
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  const auto start = Clock::now();
+  triflock::sim::Simulation sim(world, args.threads);
+  triflock::io::RunRecorder recorder(dir, sim, triflock::scenario::ResolvedYaml(def));
+  Progress progress(!args.quiet && isatty(STDERR_FILENO));
+  recorder.Record(sim);
+  bool interrupted = false;
+  while (!sim.Finished()) {
+    if (g_signal.load() != 0) {
+      interrupted = true;
+      break;
+    }
+    sim.Step();
+    recorder.Record(sim);
+    progress.Update(sim.time(), def.sim.max_time);
+  }
+  progress.Done();
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  recorder.Finish(sim, wall, interrupted);
+  const auto m = sim.metrics();
+  if (!args.quiet) {
+    std::fprintf(stderr, "%s: %s in %.2f s simulated (%.3f s wall), %d UAVs, collisions %lld/%lld -> %s\n",
+                 def.name.c_str(), interrupted ? "interrupted" : (m.success ? "mission accomplished" : "mission failed"),
+                 m.sim_time_s, wall, m.uav_count, static_cast<long long>(m.collisions_uav_obstacle),
+                 static_cast<long long>(m.collisions_uav_uav), dir.string().c_str());
+  }
+  if (interrupted) return kExitInterrupted;
+  return m.success ? kExitAccomplished : kExitFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"triflock: exploration-priority flocking of UAV swarms in triangular formations"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "triflock 0.1.0");
+
+  RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "fly a scenario and write its run folder");
+  run_cmd->add_option("scenario", run.scenario, "scenario file (format triflock/1)")->required();
+  run_cmd->add_option("-o,--out", run.out_dir, "output folder (default runs/<scenario name>)");
+  run_cmd->add_option("--seed", run.seed, "override the scenario's seed");
+  run_cmd->add_option("--set", run.sets, "override a value: key.path=value (repeatable)");
+  run_cmd->add_option("--threads", run.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  run_cmd->add_flag("-q,--quiet", run.quiet, "no progress bar or summary");
+
+  std::string validate_path;
+  std::vector<std::string> validate_sets;
+  auto* validate_cmd = app.add_subcommand("validate", "check a scenario and print nothing but errors");
+  validate_cmd->add_option("scenario", validate_path, "scenario file")->required();
+  validate_cmd->add_option("--set", validate_sets, "override a value: key.path=value (repeatable)");
+
+  triflock::io::BenchOptions bench;
+  auto* bench_cmd = app.add_subcommand("bench", "measure simulation speed on a synthetic swarm");
+  bench_cmd->add_option("--uavs", bench.uavs, "UAVs")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--obstacles", bench.obstacles, "pillars")->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--steps", bench.steps, "steps to time")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--threads", bench.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--seed", bench.seed, "seed of the synthetic world");
+
+  std::string plot_dir;
+  auto* plot_cmd = app.add_subcommand("plot", "draw PNG and SVG figures of a run folder with gnuplot");
+  plot_cmd->add_option("run_dir", plot_dir, "a run folder written by triflock run")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*run_cmd) return Run(run);
+    if (*validate_cmd) {
+      triflock::scenario::LoadOptions options;
+      options.overrides = validate_sets;
+      const auto def = triflock::scenario::LoadScenarioFile(validate_path, options);
+      (void)triflock::sim::BuildWorld(def);
+      std::printf("%s: valid (%d UAVs, %zu obstacle boxes)\n", validate_path.c_str(), def.swarm.count,
+                  def.obstacles.size());
+      return kExitAccomplished;
+    }
+    if (*bench_cmd) return triflock::io::RunBench(bench, std::cout);
+    if (*plot_cmd) {
+      triflock::io::PlotRun(plot_dir);
+      return kExitAccomplished;
+    }
+  } catch (const triflock::scenario::ScenarioError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,82 @@
+// The files of one run folder (SPEC section 6): trajectory.csv, metrics.json,
+// events.jsonl, timeseries.csv, scenario.resolved.yaml and report.html.
+//
+// Every file is written under a temporary name and renamed into place when it
+// is complete, so a crash or a kill never leaves a truncated file that passes
+// for a whole one.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "triflock/sim/simulation.hpp"
+
+namespace triflock::io {
+
+// A file written under "<name>.partial" and renamed to <name> by Commit().
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path path);
+  ~AtomicFile();  // removes the partial file unless committed
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void Write(std::string_view bytes);
+  void Commit();  // flush, close, rename into place
+
+ private:
+  std::filesystem::path path_;
+  std::filesystem::path partial_;
+  std::FILE* file_ = nullptr;
+};
+
+// Writes `bytes` to `path` atomically.
+void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
+
+// metrics.json content (SPEC section 6 names, plus triflock's extras).
+nlohmann::ordered_json MetricsJson(const sim::Metrics& metrics, double wall_time_s, bool interrupted);
+
+// Records a run step by step and writes its folder.
+class RunRecorder {
+ public:
+  RunRecorder(std::filesystem::path dir, const sim::Simulation& sim, std::string resolved_yaml);
+
+  // Call once before the first step and after every step.
+  void Record(const sim::Simulation& sim);
+  // Writes the remaining files and renames every file into place.
+  void Finish(const sim::Simulation& sim, double wall_time_s, bool interrupted);
+
+ private:
+  void FlushBuffers(bool force);
+  void KeepFrame(const sim::Simulation& sim);
+
+  std::filesystem::path dir_;
+  std::string resolved_yaml_;
+  AtomicFile trajectory_;
+  AtomicFile events_;
+  AtomicFile timeseries_;
+  std::string trajectory_buffer_;
+  std::string events_buffer_;
+  std::string timeseries_buffer_;
+
+  // report frames, decimated in time (never in UAVs) to a fixed budget
+  std::int64_t stride_ = 1;
+  std::int64_t frames_seen_ = 0;
+  std::vector<double> frame_t_;
+  std::vector<float> frame_pos_;
+  std::vector<std::uint8_t> frame_mode_;
+  std::vector<std::uint8_t> frame_sensors_;
+  std::vector<std::uint8_t> frame_linked_;
+  std::vector<nlohmann::json> frame_min_sep_;
+  std::vector<double> frame_formation_;
+  std::vector<double> frame_messages_per_s_;
+  std::int64_t messages_since_frame_ = 0;
+  double last_frame_t_ = 0.0;
+  nlohmann::json report_events_ = nlohmann::json::array();
+};
+
+}  // namespace triflock::io

@@ -1,0 +1,43 @@
+// The flocking algorithm as the simulator sees it: something that turns each
+// UAV's sensor readings and received messages into a commanded coordinate.
+// The simulator never looks inside; a second algorithm implements the same
+// interface. ARGoS-style: a controller sees only its sensors and actuators.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "triflock/core/controller.hpp"
+#include "triflock/sim/world.hpp"
+
+namespace triflock::sim {
+
+class SwarmController {
+ public:
+  virtual ~SwarmController() = default;
+  // Called once before the first step, with every UAV hovering at its start.
+  virtual void Init(const World& world) = 0;
+  // Ticks UAVs [begin, end). Must read only inputs[begin..end) and write only
+  // outputs[begin..end) and those UAVs' own memory: ranges run in parallel.
+  virtual void Step(const World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
+                    core::ControllerOutput* outputs) = 0;
+  // Faulty sensor readings the controllers have seen and ignored, in total.
+  virtual std::uint64_t FaultCount() const = 0;
+};
+
+// The paper's algorithm: triflock::core's controller on every UAV.
+class EpbhaSwarm final : public SwarmController {
+ public:
+  void Init(const World& world) override;
+  void Step(const World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
+            core::ControllerOutput* outputs) override;
+  std::uint64_t FaultCount() const override;
+
+ private:
+  std::vector<core::ControllerState> states_;
+};
+
+std::unique_ptr<SwarmController> MakeEpbhaSwarm();
+
+}  // namespace triflock::sim

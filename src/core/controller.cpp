@@ -1,0 +1,661 @@
+// The per-UAV controller: grid making, cost estimation, EPBHA, formation.
+// Every rule is described, with its reasons, in docs/algorithm.md.
+#include "triflock/core/controller.hpp"
+
+#include <cmath>
+
+namespace triflock::core {
+
+const char* ModeName(Mode mode) {
+  switch (mode) {
+    case Mode::kCruise: return "cruise";
+    case Mode::kAvoidEasy: return "avoid_easy";
+    case Mode::kAvoidMedium: return "avoid_medium";
+    case Mode::kAvoidHard: return "avoid_hard";
+    case Mode::kWait: return "wait";
+    case Mode::kBoost: return "boost";
+    case Mode::kLayered: return "layered";
+    case Mode::kDone: return "done";
+  }
+  return "cruise";
+}
+
+namespace {
+
+constexpr double kEps = 1e-9;
+
+// limits of the EPBHA maneuvers, in decisions (lattice steps)
+constexpr std::int16_t kMaxClimbSteps = 400;
+constexpr std::int16_t kMaxBackOutSteps = 60;
+constexpr std::int16_t kMaxFollowSteps = 3000;  // then the follow side flips
+constexpr std::int32_t kStallLimit = 600;       // decisions without progress before a forced follow
+constexpr std::int16_t kNarrowExitSteps = 10;   // decisions out of a passage before leaving the layer
+
+// One search plane: in-plane axes a, b and the normal axis n.
+struct Plane {
+  int a;
+  int b;
+  int n;
+  double wa;
+  double wb;
+};
+
+Plane PlaneOf(Phase phase, const ControllerParams& p) {
+  if (phase == Phase::kXY) return {0, 1, 2, p.weights[0], p.weights[1]};
+  return {1, 2, 0, p.weights[1], p.weights[2]};
+}
+
+// in-plane directions in counter-clockwise order: +a, +b, -a, -b
+Dir Cyclic(const Plane& plane, int index) {
+  switch (index & 3) {
+    case 0: return DirOf(plane.a, true);
+    case 1: return DirOf(plane.b, true);
+    case 2: return DirOf(plane.a, false);
+    default: return DirOf(plane.b, false);
+  }
+}
+
+int CyclicIndex(const Plane& plane, Dir d) {
+  for (int i = 0; i < 4; ++i) {
+    if (Cyclic(plane, i) == d) return i;
+  }
+  return 0;
+}
+
+Dir Rotate(const Plane& plane, Dir d, int turns) { return Cyclic(plane, CyclicIndex(plane, d) + turns + 4); }
+
+bool InPlane(const Plane& plane, Dir d) { return AxisOf(d) != plane.n; }
+
+double PlaneCost(const Plane& plane, Vec3 at, Vec3 goal) {
+  return plane.wa * Abs(goal[plane.a] - at[plane.a]) + plane.wb * Abs(goal[plane.b] - at[plane.b]);
+}
+
+struct Perception {
+  bool active[kDirCount];
+  bool blocked[kDirCount];
+  double reading[kDirCount];
+};
+
+Perception Perceive(const ControllerParams& params, ControllerState* state, const SensorReadings& sensors) {
+  Perception out{};
+  for (int d = 0; d < kDirCount; ++d) {
+    const double r = sensors.range_m[d];
+    if (std::isnan(r)) {
+      ++state->nan_readings;  // a faulty reading degrades to "nothing"
+      out.active[d] = false;
+      out.reading[d] = kNoReading;
+    } else {
+      out.active[d] = r >= 0.0 && r <= params.sensor_range_m;
+      out.reading[d] = out.active[d] ? r : kNoReading;
+    }
+    out.blocked[d] = out.active[d] && out.reading[d] < params.step_m + params.clearance_m;
+  }
+  return out;
+}
+
+bool IsTeamLeader(const ControllerParams& params) { return params.leader < 0; }
+
+// The point this UAV is flying to, if it has one.
+bool CurrentGoal(const ControllerParams& params, const ControllerState& state, Vec3* goal, bool* is_slot) {
+  *is_slot = false;
+  if (IsTeamLeader(params)) {
+    if (!state.dissolved) {
+      if (params.waypoint_count <= 0) return false;
+      *goal = params.waypoints[state.waypoint];
+      return true;
+    }
+    if (params.has_individual_goal) {
+      *goal = params.individual_goal;
+      return true;
+    }
+    return false;
+  }
+  if (state.dissolved && params.has_individual_goal) {
+    *goal = params.individual_goal;
+    return true;
+  }
+  if (!state.has_leader_position) return false;
+  *goal = state.leader_position + params.slot_offset;
+  *is_slot = true;
+  return true;
+}
+
+Message MakeMessage(const ControllerParams& params, ControllerState* state, MessageKind kind, Vec3 at) {
+  Message m;
+  m.kind = kind;
+  m.sender = static_cast<std::uint32_t>(params.id);
+  m.sequence = state->sequence++;
+  m.position[0] = static_cast<float>(at.x);
+  m.position[1] = static_cast<float>(at.y);
+  m.position[2] = static_cast<float>(at.z);
+  return m;
+}
+
+// Obstacle class of the active sensors in the search plane (SPEC 3.4).
+Mode Classify(const Plane& plane, const Perception& s) {
+  int in_plane = 0;
+  bool normal = false;
+  for (int d = 0; d < kDirCount; ++d) {
+    if (!s.active[d]) continue;
+    if (InPlane(plane, static_cast<Dir>(d))) {
+      ++in_plane;
+    } else {
+      normal = true;
+    }
+  }
+  if (in_plane == 0) return Mode::kCruise;  // nothing, or only a floor / ceiling beside the plane
+  if (normal) return Mode::kAvoidHard;
+  if (in_plane >= 2) return Mode::kAvoidMedium;
+  return Mode::kAvoidEasy;
+}
+
+struct Decision {
+  bool move = false;
+  Dir dir = Dir::kFront;
+  Mode mode = Mode::kCruise;
+};
+
+Decision Move(Dir d, Mode mode) { return {true, d, mode}; }
+Decision Hover(Mode mode) { return {false, Dir::kFront, mode}; }
+
+// The best cost-reducing free in-plane move, in the fixed tie order. Also
+// reports whether any move reduces the cost and the best one ignoring sensors.
+bool GreedyMove(const ControllerParams& params, const Plane& plane, const Perception& s, Vec3 at, Vec3 goal,
+                Dir* best, bool* any_candidate, Dir* best_any) {
+  const double here = PlaneCost(plane, at, goal);
+  double best_free_cost = here - kEps;
+  double best_any_cost = here - kEps;
+  bool found = false;
+  *any_candidate = false;
+  for (int d = 0; d < kDirCount; ++d) {
+    const Dir dir = static_cast<Dir>(d);
+    if (!InPlane(plane, dir)) continue;
+    const double cost = PlaneCost(plane, at + params.step_m * UnitOf(dir), goal);
+    if (cost < best_any_cost - kEps) {
+      best_any_cost = cost;
+      *best_any = dir;
+      *any_candidate = true;
+    }
+    if (!s.blocked[d] && cost < best_free_cost - kEps) {
+      best_free_cost = cost;
+      *best = dir;
+      found = true;
+    }
+  }
+  return found;
+}
+
+void ResetManeuver(ControllerState* state) {
+  state->maneuver = Maneuver::kNone;
+  state->counter = 0;
+  state->commit = 0;
+  state->pre_turn = 0;
+}
+
+std::int16_t StepsFor(double distance_m, double step_m) {
+  const double n = std::ceil(distance_m / step_m - 1e-6);
+  return static_cast<std::int16_t>(n < 0 ? 0 : (n > 1000 ? 1000 : n));
+}
+
+// Starts Bug-style boundary following of the obstacle that blocks `blocked`.
+Decision StartFollow(const ControllerParams& params, ControllerState* state, const Plane& plane,
+                     const Perception& s, Vec3 at, Vec3 goal, Dir blocked, Mode mode) {
+  // side-step toward the goal's side; a follower without a lateral preference
+  // turns toward its leader's side (the leader's path is known to be open).
+  const int axis = AxisOf(Rotate(plane, blocked, 1));
+  double lateral = goal[axis] - at[axis];
+  if (Abs(lateral) < params.step_m * 0.5 && !IsTeamLeader(params) && state->has_leader_position) {
+    lateral = state->leader_position[axis] - at[axis];
+  }
+  Dir first = DirOf(axis, true);
+  if (lateral < -params.step_m * 0.5) first = DirOf(axis, false);
+  Dir heading = first;
+  if (s.blocked[static_cast<int>(heading)]) heading = Opposite(first);
+  state->maneuver = Maneuver::kFollow;
+  state->maneuver_mode = mode == Mode::kCruise ? Mode::kAvoidEasy : mode;
+  state->blocked = blocked;
+  state->heading = heading;
+  state->side = Rotate(plane, heading, 1) == blocked ? 1 : -1;
+  state->hit_point = at;
+  state->counter = 0;
+  state->pre_turn = 0;
+  // a leader side-steps at least half the spacing so its followers clear too
+  const bool leads = (IsTeamLeader(params) || params.relays) && !state->dissolved;
+  state->commit = leads ? StepsFor(params.spacing_m * 0.5, params.step_m) : 0;
+  if (s.blocked[static_cast<int>(heading)]) {
+    // boxed in on both sides: back away along the blocked direction's opposite
+    const Dir back = Opposite(blocked);
+    if (!s.blocked[static_cast<int>(back)]) {
+      state->heading = back;
+      state->side = 1;  // keep the obstacle on the counter-clockwise side
+      state->commit = 0;
+      return Move(back, state->maneuver_mode);
+    }
+    return Hover(state->maneuver_mode);
+  }
+  return Move(heading, state->maneuver_mode);
+}
+
+// One step of boundary following with the obstacle on side `state->side`.
+Decision FollowStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s) {
+  const Mode mode = state->maneuver_mode;
+  const std::int16_t corner = StepsFor(params.sensor_range_m, params.step_m);
+  Dir h = state->heading;
+  if (state->commit > 0 && !s.blocked[static_cast<int>(h)]) {
+    --state->commit;
+    return Move(h, mode);
+  }
+  state->commit = 0;
+  const Dir wall = Rotate(plane, h, state->side);
+  if (s.active[static_cast<int>(wall)]) {
+    state->pre_turn = corner;  // the obstacle is beside us again
+    if (!s.blocked[static_cast<int>(h)]) return Move(h, mode);
+    // inner corner: turn away from the obstacle, then around again
+    for (int turn = 1; turn <= 3; ++turn) {
+      const Dir next = Rotate(plane, h, -state->side * turn);
+      if (!s.blocked[static_cast<int>(next)]) {
+        state->heading = next;
+        return Move(next, mode);
+      }
+    }
+    return Hover(mode);
+  }
+  // the obstacle is no longer beside us: go on past its corner, then turn round it
+  if (state->pre_turn > 0 && !s.blocked[static_cast<int>(h)]) {
+    --state->pre_turn;
+    return Move(h, mode);
+  }
+  if (!s.blocked[static_cast<int>(wall)]) {
+    state->heading = wall;
+    state->commit = corner;
+    state->pre_turn = corner;
+    return Move(wall, mode);
+  }
+  if (!s.blocked[static_cast<int>(h)]) return Move(h, mode);
+  const Dir away = Rotate(plane, h, -state->side);
+  if (!s.blocked[static_cast<int>(away)]) {
+    state->heading = away;
+    return Move(away, mode);
+  }
+  return Hover(mode);
+}
+
+// The search plane's decision for a UAV standing on a lattice coordinate.
+Decision Plan(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
+              Vec3 at, Vec3 goal, bool is_slot) {
+  const Mode cls = Classify(plane, s);
+  const double cost = PlaneCost(plane, at, goal);
+
+  // keep-out reflex: something unseen came too close, step away from it first
+  for (int d = 0; d < kDirCount; ++d) {
+    if (s.active[d] && s.reading[d] < params.keep_out_m) {
+      const Dir away = Opposite(static_cast<Dir>(d));
+      if (!s.blocked[static_cast<int>(away)]) return Move(away, cls == Mode::kCruise ? Mode::kAvoidEasy : cls);
+    }
+  }
+
+  // the held coordinate of the phase (altitude in XY, x in YZ), with the
+  // passage layer of this UAV while it is inside a narrow passage
+  const double held = plane.n == 2 ? state->hold_z + (state->layered ? params.layer_offset_m : 0.0) : state->hold_x;
+  const bool off_hold = Abs(at[plane.n] - held) >= params.step_m * 0.5;
+
+  switch (state->maneuver) {
+    case Maneuver::kClimb: {
+      const Dir climb = DirOf(plane.n, plane.n == 2);
+      if (!s.blocked[static_cast<int>(state->blocked)]) {
+        state->maneuver = Maneuver::kCross;
+        state->heading = state->blocked;
+        state->commit = StepsFor(params.sensor_range_m, params.step_m);
+        return Move(state->heading, Mode::kAvoidMedium);
+      }
+      if (!s.blocked[static_cast<int>(climb)] && state->counter < kMaxClimbSteps) {
+        ++state->counter;
+        return Move(climb, Mode::kAvoidMedium);
+      }
+      return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidMedium);
+    }
+    case Maneuver::kCross: {
+      const Dir back_down = DirOf(plane.n, plane.n != 2);  // toward the held coordinate
+      if (s.active[static_cast<int>(back_down)]) {
+        state->commit = StepsFor(params.sensor_range_m, params.step_m);  // still above the obstacle
+      } else if (state->commit > 0) {
+        --state->commit;
+      }
+      if (state->commit <= 0) {
+        ResetManeuver(state);
+        break;  // crossed: plan normally, which returns to the held coordinate
+      }
+      if (!s.blocked[static_cast<int>(state->heading)]) return Move(state->heading, Mode::kAvoidMedium);
+      const Dir climb = DirOf(plane.n, plane.n == 2);
+      if (!s.blocked[static_cast<int>(climb)] && state->counter < kMaxClimbSteps) {
+        state->maneuver = Maneuver::kClimb;
+        ++state->counter;
+        return Move(climb, Mode::kAvoidMedium);
+      }
+      return StartFollow(params, state, plane, s, at, goal, state->heading, Mode::kAvoidMedium);
+    }
+    case Maneuver::kBackOut: {
+      const bool still_hard = cls == Mode::kAvoidHard;
+      if ((!still_hard && state->counter >= 2) || state->counter >= kMaxBackOutSteps) {
+        return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard);
+      }
+      ++state->counter;
+      // diagonal: alternate backward and sideways (or downward, out of the plane)
+      const Dir back = Opposite(state->blocked);
+      const Dir side = state->heading;
+      const Dir down = DirOf(plane.n, false);
+      const Dir order_even[3] = {back, side, down};
+      const Dir order_odd[3] = {side, down, back};
+      const Dir* order = (state->counter & 1) ? order_odd : order_even;
+      for (int i = 0; i < 3; ++i) {
+        if (!s.blocked[static_cast<int>(order[i])] && order[i] != state->blocked) {
+          return Move(order[i], Mode::kAvoidHard);
+        }
+      }
+      return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard);
+    }
+    case Maneuver::kFollow: {
+      Dir best = Dir::kFront;
+      Dir best_blocked = Dir::kFront;
+      bool any = false;
+      const bool free_move = GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked);
+      if ((free_move && cost < PlaneCost(plane, state->hit_point, goal) - kEps) || !any) {
+        ResetManeuver(state);  // closer than where the obstacle was met: leave it
+        break;
+      }
+      if (++state->counter > kMaxFollowSteps) {
+        // this side has not led closer: try the other one from here
+        state->side = static_cast<std::int8_t>(-state->side);
+        state->heading = Opposite(state->heading);
+        state->hit_point = at;
+        state->counter = 0;
+      }
+      return FollowStep(params, state, plane, s);
+    }
+    case Maneuver::kNone:
+      break;
+  }
+
+  // no maneuver: return to the held coordinate, then cost descent
+  if (off_hold) {
+    const Dir toward = DirOf(plane.n, held > at[plane.n]);
+    if (!s.blocked[static_cast<int>(toward)]) {
+      return Move(toward, state->layered ? Mode::kLayered : (cls == Mode::kCruise ? Mode::kCruise : cls));
+    }
+  }
+  if (state->stall > kStallLimit) {
+    // no progress for too long (e.g. greedy and maneuvers trading places): follow
+    state->stall = 0;
+    state->best_cost = cost;
+    Dir best = Dir::kFront;
+    Dir best_blocked = Dir::kFront;
+    bool any = false;
+    GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked);
+    return StartFollow(params, state, plane, s, at, goal, best_blocked, cls == Mode::kCruise ? Mode::kAvoidEasy : cls);
+  }
+  Dir best = Dir::kFront;
+  Dir best_blocked = Dir::kFront;
+  bool any = false;
+  if (GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked)) {
+    return Move(best, state->layered ? Mode::kLayered : cls);
+  }
+  if (!any) return Hover(Mode::kWait);  // the lattice's closest point to the goal
+  // blocked toward the goal. A follower near its slot hovers there: the slot
+  // moves on with the leader, and its residual is formation error, not a maze.
+  if (is_slot && !state->dissolved) {
+    const Vec3 delta = goal - at;
+    if (Dot(delta, delta) <= params.spacing_m * params.spacing_m) return Hover(Mode::kWait);
+  }
+  switch (cls) {
+    case Mode::kAvoidMedium: {
+      const Dir climb = DirOf(plane.n, plane.n == 2);
+      if (!s.blocked[static_cast<int>(climb)]) {
+        state->maneuver = Maneuver::kClimb;
+        state->maneuver_mode = Mode::kAvoidMedium;
+        state->blocked = best_blocked;
+        state->counter = 1;
+        return Move(climb, Mode::kAvoidMedium);
+      }
+      return StartFollow(params, state, plane, s, at, goal, best_blocked, Mode::kAvoidMedium);
+    }
+    case Mode::kAvoidHard: {
+      state->maneuver = Maneuver::kBackOut;
+      state->maneuver_mode = Mode::kAvoidHard;
+      state->blocked = best_blocked;
+      state->counter = 0;
+      // the sideways part of the diagonal goes toward the goal's side
+      const int axis = AxisOf(Rotate(plane, best_blocked, 1));
+      state->heading = DirOf(axis, goal[axis] - at[axis] >= 0.0);
+      if (s.blocked[static_cast<int>(state->heading)]) state->heading = Opposite(state->heading);
+      return Plan(params, state, plane, s, at, goal, is_slot);
+    }
+    default:
+      return StartFollow(params, state, plane, s, at, goal, best_blocked, Mode::kAvoidEasy);
+  }
+}
+
+void SetTarget(const ControllerParams& params, ControllerState* state, Vec3 at, Dir d) {
+  state->origin = at;
+  state->target = at + params.step_m * UnitOf(d);
+}
+
+double SpeedFor(const ControllerParams& params, const ControllerState& state) {
+  return state.boosting ? params.speed_mps * params.boost : params.speed_mps;
+}
+
+// Decides what a UAV standing on its lattice coordinate does next.
+void Decide(const ControllerParams& params, ControllerState* state, const ControllerInput& input,
+            const Perception& s, bool goal_changed, ControllerOutput* out) {
+  const Vec3 at = state->target;  // the coordinate reached (the position estimate equals it)
+  out->decided = true;
+
+  // the team leader waits while its followers assemble
+  if (IsTeamLeader(params) && input.time_s < params.depart_time_s) {
+    state->mode = Mode::kWait;
+    return;
+  }
+
+  Vec3 goal;
+  bool is_slot = false;
+  if (!CurrentGoal(params, *state, &goal, &is_slot)) {
+    state->mode = state->goal_reached || state->dissolved ? Mode::kDone : Mode::kWait;
+    if (state->dissolved) state->goal_reached = true;
+    return;
+  }
+
+  // phases: XY search until within accuracy in XY, then YZ search
+  const double dx = goal.x - at.x;
+  const double dy = goal.y - at.y;
+  const double dz = goal.z - at.z;
+  const double acc2 = params.accuracy_m * params.accuracy_m;
+  const bool xy_done = dx * dx + dy * dy <= acc2;
+  const bool yz_done = dy * dy + dz * dz <= acc2;
+  // the YZ search holds x: it lasts while x stays within accuracy of the goal
+  // (or a YZ maneuver has left the plane on purpose), so its own sideways
+  // moves do not send it back to the XY search
+  const bool keep_yz = state->phase == Phase::kYZ && !goal_changed &&
+                       (dx * dx <= acc2 || state->maneuver != Maneuver::kNone);
+  const Phase phase = (xy_done || keep_yz) ? Phase::kYZ : Phase::kXY;
+  if (phase != state->phase) {
+    state->phase = phase;
+    if (phase == Phase::kXY) state->hold_z = at.z;
+    if (phase == Phase::kYZ) state->hold_x = at.x;
+    ResetManeuver(state);
+  }
+  const Plane plane = PlaneOf(phase, params);
+
+  // progress bookkeeping for the no-livelock rule
+  const double cost = PlaneCost(plane, at, goal);
+  if (goal_changed) {
+    state->best_cost = cost;
+    state->stall = 0;
+  } else if (cost < state->best_cost - kEps) {
+    state->best_cost = cost;
+    state->stall = 0;
+  } else {
+    ++state->stall;
+  }
+
+  // narrow passage (left and right both see something): fly on this UAV's layer
+  state->in_narrow = phase == Phase::kXY && s.active[static_cast<int>(Dir::kLeft)] &&
+                     s.active[static_cast<int>(Dir::kRight)];
+  if (params.layer_offset_m != 0.0 && !state->dissolved) {
+    if (state->in_narrow) {
+      state->layered = true;
+      state->narrow_exit = 0;
+    } else if (state->layered && ++state->narrow_exit > kNarrowExitSteps) {
+      state->layered = false;
+    }
+  }
+
+  Decision decision;
+  const bool reached = xy_done && yz_done;
+  if (reached) {
+    ResetManeuver(state);
+    if (IsTeamLeader(params) && !state->dissolved) {
+      state->phase = Phase::kXY;  // a new goal starts with the XY search
+      state->hold_z = at.z;
+      if (state->waypoint + 1 < params.waypoint_count) {
+        ++state->waypoint;
+        state->best_cost = 1e300;
+        state->stall = 0;
+        decision = Hover(Mode::kCruise);
+      } else {
+        // the team goal: the formation dissolves
+        state->dissolved = true;
+        state->next_beacon_s = input.time_s;
+        decision = Hover(params.has_individual_goal ? Mode::kCruise : Mode::kDone);
+        if (!params.has_individual_goal) state->goal_reached = true;
+      }
+    } else if (state->dissolved) {
+      state->goal_reached = true;
+      decision = Hover(Mode::kDone);
+    } else {
+      decision = Hover(Mode::kWait);
+    }
+  } else {
+    decision = Plan(params, state, plane, s, at, goal, is_slot);
+  }
+
+  // followers catch up at boosted speed when away from their slot
+  state->boosting = false;
+  if (is_slot && decision.move && !state->dissolved) {
+    const Vec3 delta = goal - at;
+    if (Dot(delta, delta) > params.slot_tolerance_m * params.slot_tolerance_m) {
+      state->boosting = true;
+      if (decision.mode == Mode::kCruise) decision.mode = Mode::kBoost;
+    }
+  }
+  if (decision.move) {
+    SetTarget(params, state, at, decision.dir);
+  }
+  state->mode = decision.mode;
+
+  // open-loop messaging: a leader sends its new coordinate unless avoiding (NULL)
+  const bool leads = IsTeamLeader(params) || params.relays;
+  if (leads && !state->dissolved && decision.move && Classify(plane, s) == Mode::kCruise &&
+      state->maneuver == Maneuver::kNone) {
+    out->send = true;
+    out->message = MakeMessage(params, state, MessageKind::kPosition, state->target);
+  }
+}
+
+}  // namespace
+
+void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState* state) {
+  *state = ControllerState{};
+  state->target = start;
+  state->origin = start;
+  state->hold_z = start.z;
+  state->hold_x = start.x;
+  state->best_cost = 1e300;
+  state->mode = Mode::kWait;
+  state->started = false;
+  (void)params;
+}
+
+void ControllerStep(const ControllerParams& params, ControllerState* state, const ControllerInput& input,
+                    ControllerOutput* output) {
+  ControllerOutput& out = *output;
+  out = ControllerOutput{};
+
+  // messages from this UAV's leader
+  bool goal_changed = false;
+  bool dissolve_now = false;
+  for (std::int32_t i = 0; i < input.inbox_count; ++i) {
+    const Message& m = input.inbox[i];
+    if (static_cast<std::int32_t>(m.sender) != params.leader || params.leader < 0) continue;
+    if (m.kind == MessageKind::kDissolve) {
+      if (!state->dissolved) dissolve_now = true;
+    } else if (m.kind == MessageKind::kPosition && !state->dissolved) {
+      if (!state->has_leader_position || m.sequence > state->leader_sequence) {
+        state->leader_position = {m.position[0], m.position[1], m.position[2]};
+        state->leader_sequence = m.sequence;
+        state->has_leader_position = true;
+        goal_changed = true;
+      }
+    }
+  }
+  if (dissolve_now) {
+    state->dissolved = true;
+    state->layered = false;
+    state->next_beacon_s = input.time_s;
+    ResetManeuver(state);
+    goal_changed = true;
+  }
+
+  const Perception s = Perceive(params, state, input.sensors);
+  const bool at_target = input.position == state->target;
+
+  if (!state->started) {
+    state->started = true;
+    // a leader announces where it is so its followers have a slot from the start
+    if (IsTeamLeader(params) || params.relays) {
+      out.send = true;
+      out.message = MakeMessage(params, state, MessageKind::kPosition, state->target);
+    }
+  }
+
+  if (at_target && state->hold_ticks > 0) {
+    --state->hold_ticks;  // backing off after an aborted move
+  } else if (at_target) {
+    ControllerOutput decided = out;
+    Decide(params, state, input, s, goal_changed, &decided);
+    if (decided.send || !out.send) out = decided;
+  } else {
+    // safety reflex: something closer in the direction of travel than a static
+    // obstacle seen at the last decision could be. Go back where we came from.
+    const Vec3 delta = state->target - input.position;
+    for (int d = 0; d < kDirCount; ++d) {
+      const Dir dir = static_cast<Dir>(d);
+      const double along = delta[AxisOf(dir)] * SignOf(dir);
+      if (along <= kEps || !s.active[d]) continue;
+      if (s.reading[d] < params.clearance_m + along - 1e-6) {
+        const Vec3 back = state->origin;
+        state->origin = state->target;
+        state->target = back;
+        // deterministic back-off so two UAVs meeting head-on do not retry in lockstep
+        state->hold_ticks = static_cast<std::int16_t>(1 + (params.id * 7) % 13);
+        break;
+      }
+    }
+  }
+
+  // dissolve beacon: the team leader (and every relay) repeats the dissolve
+  // message so followers behind a lost packet still learn it
+  if (state->dissolved && (IsTeamLeader(params) || params.relays) && input.time_s >= state->next_beacon_s &&
+      !out.send) {
+    out.send = true;
+    out.message = MakeMessage(params, state, MessageKind::kDissolve, state->target);
+    state->next_beacon_s = input.time_s + params.dissolve_repeat_s;
+  }
+
+  out.target = state->target;
+  out.speed_mps = SpeedFor(params, *state);
+  out.mode = state->mode;
+  out.in_narrow = state->in_narrow;
+  out.dissolved = state->dissolved;
+  out.goal_reached = state->goal_reached;
+}
+
+}  // namespace triflock::core

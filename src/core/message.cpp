@@ -1,0 +1,48 @@
+#include "triflock/core/message.hpp"
+
+#include <cstring>
+
+namespace triflock::core {
+
+namespace {
+void PutU32(std::uint8_t* out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+std::uint32_t GetU32(const std::uint8_t* in) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(in[i]) << (8 * i);
+  return v;
+}
+}  // namespace
+
+std::size_t EncodeMessage(const Message& message, std::uint8_t* out) {
+  out[0] = static_cast<std::uint8_t>(message.kind);
+  PutU32(out + 1, message.sender);
+  PutU32(out + 5, message.sequence);
+  for (int i = 0; i < 3; ++i) {
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &message.position[i], sizeof bits);
+    PutU32(out + 9 + 4 * i, bits);
+  }
+  return kMessageBytes;
+}
+
+bool DecodeMessage(const std::uint8_t* in, std::size_t size, Message* message) {
+  if (size != kMessageBytes) return false;
+  if (in[0] != static_cast<std::uint8_t>(MessageKind::kPosition) &&
+      in[0] != static_cast<std::uint8_t>(MessageKind::kDissolve)) {
+    return false;
+  }
+  Message m;
+  m.kind = static_cast<MessageKind>(in[0]);
+  m.sender = GetU32(in + 1);
+  m.sequence = GetU32(in + 5);
+  for (int i = 0; i < 3; ++i) {
+    const std::uint32_t bits = GetU32(in + 9 + 4 * i);
+    std::memcpy(&m.position[i], &bits, sizeof bits);
+  }
+  *message = m;
+  return true;
+}
+
+}  // namespace triflock::core

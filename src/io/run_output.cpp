@@ -1,0 +1,277 @@
+#include "triflock/io/run_output.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "triflock/io/report.hpp"
+
+namespace triflock::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::int64_t kFrameBudgetUavFrames = 1'000'000;  // report size bound (docs/report-data.md)
+constexpr std::int64_t kMaxFrames = 20'000;
+constexpr std::size_t kMaxReportEvents = 5000;
+constexpr std::size_t kFlushBytes = 1 << 20;
+
+std::string Base64(const void* data, std::size_t size) {
+  static constexpr char kTable[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* in = static_cast<const std::uint8_t*>(data);
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < size; i += 3) {
+    const std::uint32_t v = (std::uint32_t{in[i]} << 16) | (std::uint32_t{in[i + 1]} << 8) | in[i + 2];
+    out += kTable[(v >> 18) & 63];
+    out += kTable[(v >> 12) & 63];
+    out += kTable[(v >> 6) & 63];
+    out += kTable[v & 63];
+  }
+  if (i < size) {
+    std::uint32_t v = std::uint32_t{in[i]} << 16;
+    if (i + 1 < size) v |= std::uint32_t{in[i + 1]} << 8;
+    out += kTable[(v >> 18) & 63];
+    out += kTable[(v >> 12) & 63];
+    out += i + 1 < size ? kTable[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+nlohmann::ordered_json OptionalNumber(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json EventJson(const sim::Event& e) {
+  nlohmann::ordered_json j;
+  j["t"] = std::round(e.t * 1e6) / 1e6;
+  j["type"] = sim::EventTypeName(e.type);
+  j["uav"] = e.uav;
+  if (e.type == sim::Event::Type::kCollisionUav) j["other"] = e.other;
+  j["mode"] = core::ModeName(e.mode);
+  return j;
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)) {
+  partial_ = path_;
+  partial_ += ".partial";
+  file_ = std::fopen(partial_.c_str(), "wb");
+  if (!file_) throw std::runtime_error(fmt::format("{}: cannot write: {}", partial_.string(), std::strerror(errno)));
+}
+
+AtomicFile::~AtomicFile() {
+  if (file_) {
+    std::fclose(file_);
+    std::error_code ec;
+    fs::remove(partial_, ec);
+  }
+}
+
+void AtomicFile::Write(std::string_view bytes) {
+  if (bytes.empty()) return;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    throw std::runtime_error(fmt::format("{}: write failed: {}", partial_.string(), std::strerror(errno)));
+  }
+}
+
+void AtomicFile::Commit() {
+  if (!file_) return;
+  const bool ok = std::fflush(file_) == 0;
+  std::fclose(file_);
+  file_ = nullptr;
+  if (!ok) throw std::runtime_error(fmt::format("{}: write failed", partial_.string()));
+  fs::rename(partial_, path_);
+}
+
+void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
+  AtomicFile f(path);
+  f.Write(bytes);
+  f.Commit();
+}
+
+nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bool interrupted) {
+  nlohmann::ordered_json j;
+  j["success"] = m.success;
+  j["interrupted"] = interrupted;
+  j["uav_count"] = m.uav_count;
+  j["steps"] = m.steps;
+  j["sim_time_s"] = m.sim_time_s;
+  j["time_to_goal_s"] = OptionalNumber(m.time_to_goal_s);
+  j["completion_time_s"] = OptionalNumber(m.completion_time_s);
+  j["goals_reached"] = m.goals_reached;
+  j["collisions"] = {{"uav_obstacle", m.collisions_uav_obstacle}, {"uav_uav", m.collisions_uav_uav}};
+  j["min_separation_m"] = OptionalNumber(m.min_separation_m);
+  j["min_clearance_m"] = m.min_clearance_m;
+  j["path_length_m"] = {{"mean", m.path_length_mean_m}, {"max", m.path_length_max_m}};
+  j["formation_error_m"] = {{"rms", m.formation_error_rms_m}, {"max", m.formation_error_max_m}};
+  j["messages"] = {{"sent", m.messages_sent}, {"delivered", m.messages_delivered}, {"bytes", m.message_bytes}};
+  j["follower_wait_s"] = {{"mean", m.follower_wait_mean_s}, {"max", m.follower_wait_max_s}};
+  j["passage"] = {{"uavs", m.passage_uavs}, {"flow_uavs_per_s", OptionalNumber(m.passage_flow_uavs_per_s)}};
+  j["sensor_faults"] = m.sensor_faults;
+  j["wall_time_s"] = wall_time_s;
+  return j;
+}
+
+RunRecorder::RunRecorder(fs::path dir, const sim::Simulation& sim, std::string resolved_yaml)
+    : dir_(std::move(dir)),
+      resolved_yaml_(std::move(resolved_yaml)),
+      trajectory_(dir_ / "trajectory.csv"),
+      events_(dir_ / "events.jsonl"),
+      timeseries_(dir_ / "timeseries.csv") {
+  trajectory_buffer_ = "t,id,x,y,z,mode,leader\n";
+  timeseries_buffer_ = "t,min_separation_m,formation_error_rms_m,formation_error_max_m,messages_sent\n";
+  (void)sim;
+}
+
+void RunRecorder::FlushBuffers(bool force) {
+  if (force || trajectory_buffer_.size() > kFlushBytes) {
+    trajectory_.Write(trajectory_buffer_);
+    trajectory_buffer_.clear();
+  }
+  if (force || events_buffer_.size() > kFlushBytes) {
+    events_.Write(events_buffer_);
+    events_buffer_.clear();
+  }
+  if (force || timeseries_buffer_.size() > kFlushBytes) {
+    timeseries_.Write(timeseries_buffer_);
+    timeseries_buffer_.clear();
+  }
+}
+
+void RunRecorder::KeepFrame(const sim::Simulation& sim) {
+  const auto n = static_cast<std::size_t>(sim.world().count);
+  const sim::StepSummary& s = sim.last_summary();
+  frame_t_.push_back(sim.time());
+  for (std::size_t i = 0; i < n; ++i) {
+    frame_pos_.push_back(static_cast<float>(sim.x()[i]));
+    frame_pos_.push_back(static_cast<float>(sim.y()[i]));
+    frame_pos_.push_back(static_cast<float>(sim.z()[i]));
+    frame_mode_.push_back(static_cast<std::uint8_t>(sim.modes()[i]));
+    frame_sensors_.push_back(sim.sensor_bits()[i]);
+    frame_linked_.push_back(sim.following()[i]);
+  }
+  frame_min_sep_.push_back(s.min_separation_m ? nlohmann::json(*s.min_separation_m) : nlohmann::json(nullptr));
+  frame_formation_.push_back(s.formation_error_rms_m);
+  const double span = sim.time() - last_frame_t_;
+  frame_messages_per_s_.push_back(span > 0.0 ? static_cast<double>(messages_since_frame_) / span : 0.0);
+  messages_since_frame_ = 0;
+  last_frame_t_ = sim.time();
+
+  // over budget: drop every other frame and keep half as many from now on
+  const auto frames = static_cast<std::int64_t>(frame_t_.size());
+  if (frames * static_cast<std::int64_t>(n) > kFrameBudgetUavFrames || frames > kMaxFrames) {
+    auto halve = [](auto& v, std::size_t width) {
+      std::size_t out = 0;
+      for (std::size_t f = 0; f * width < v.size(); f += 2) {
+        for (std::size_t k = 0; k < width; ++k) v[out * width + k] = v[f * width + k];
+        ++out;
+      }
+      v.resize(out * width);
+    };
+    halve(frame_t_, 1);
+    halve(frame_pos_, 3 * n);
+    halve(frame_mode_, n);
+    halve(frame_sensors_, n);
+    halve(frame_linked_, n);
+    halve(frame_min_sep_, 1);
+    halve(frame_formation_, 1);
+    halve(frame_messages_per_s_, 1);
+    stride_ *= 2;
+  }
+}
+
+void RunRecorder::Record(const sim::Simulation& sim) {
+  const auto n = static_cast<std::size_t>(sim.world().count);
+  const double t = sim.time();
+  const auto& links = sim.world().links;
+  auto out = std::back_inserter(trajectory_buffer_);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int leader = sim.following()[i] ? links[i].leader : -1;
+    fmt::format_to(out, "{:.4f},{},{:.5f},{:.5f},{:.5f},{},{}\n", t, i, sim.x()[i], sim.y()[i], sim.z()[i],
+                   core::ModeName(sim.modes()[i]), leader);
+  }
+  const sim::StepSummary& s = sim.last_summary();
+  auto ts = std::back_inserter(timeseries_buffer_);
+  if (s.min_separation_m) {
+    fmt::format_to(ts, "{:.4f},{:.6f},{:.6f},{:.6f},{}\n", t, *s.min_separation_m, s.formation_error_rms_m,
+                   s.formation_error_max_m, s.messages_sent);
+  } else {
+    fmt::format_to(ts, "{:.4f},,{:.6f},{:.6f},{}\n", t, s.formation_error_rms_m, s.formation_error_max_m,
+                   s.messages_sent);
+  }
+  for (const sim::Event& e : sim.events()) {
+    const auto j = EventJson(e);
+    events_buffer_ += j.dump();
+    events_buffer_ += '\n';
+    if (report_events_.size() < kMaxReportEvents) report_events_.push_back(j);
+  }
+  messages_since_frame_ += s.messages_sent;
+  if (frames_seen_++ % stride_ == 0) KeepFrame(sim);
+  FlushBuffers(false);
+}
+
+void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool interrupted) {
+  FlushBuffers(true);
+  const sim::Metrics m = sim.metrics();
+  const auto metrics = MetricsJson(m, wall_time_s, interrupted);
+  const sim::World& world = sim.world();
+
+  // report data (docs/report-data.md)
+  nlohmann::json data;
+  data["format"] = "triflock-report/1";
+  data["name"] = world.def.name;
+  data["arena"] = {{"min", {world.def.arena.min.x, world.def.arena.min.y, world.def.arena.min.z}},
+                   {"max", {world.def.arena.max.x, world.def.arena.max.y, world.def.arena.max.z}}};
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (const sim::Box& b : world.def.obstacles) {
+    obstacles.push_back({b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z});
+  }
+  data["obstacles"] = std::move(obstacles);
+  data["uav_radius"] = world.def.uav.radius;
+  data["sensors"] = {{"range", world.def.sensors.range}, {"fov_deg", world.def.sensors.fov_deg}};
+  data["dt"] = world.def.sim.dt;
+  nlohmann::json uavs = nlohmann::json::array();
+  for (std::int32_t i = 0; i < world.count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const bool leads = world.follower_start[k + 1] > world.follower_start[k];
+    const bool follows = world.links[k].leader >= 0;
+    uavs.push_back({{"id", i},
+                    {"leader", world.links[k].leader},
+                    {"role", leads && follows ? "both" : (follows ? "follower" : "leader")}});
+  }
+  data["uavs"] = std::move(uavs);
+  nlohmann::json modes = nlohmann::json::array();
+  for (int k = 0; k < core::kModeCount; ++k) modes.push_back(core::ModeName(static_cast<core::Mode>(k)));
+  data["modes"] = std::move(modes);
+  data["directions"] = {"front", "back", "left", "right", "top", "bottom"};
+  data["frames"] = {{"count", frame_t_.size()},
+                    {"stride", stride_},
+                    {"t", frame_t_},
+                    {"positions", Base64(frame_pos_.data(), frame_pos_.size() * sizeof(float))},
+                    {"modes", Base64(frame_mode_.data(), frame_mode_.size())},
+                    {"sensors", Base64(frame_sensors_.data(), frame_sensors_.size())},
+                    {"linked", Base64(frame_linked_.data(), frame_linked_.size())}};
+  data["series"] = {{"min_separation_m", frame_min_sep_},
+                    {"formation_error_m", frame_formation_},
+                    {"messages_per_s", frame_messages_per_s_}};
+  data["metrics"] = nlohmann::json::parse(metrics.dump());
+  data["events"] = report_events_;
+
+  trajectory_.Commit();
+  events_.Commit();
+  timeseries_.Commit();
+  WriteFileAtomic(dir_ / "scenario.resolved.yaml", resolved_yaml_);
+  WriteFileAtomic(dir_ / "report.html", RenderReport(data));
+  // metrics.json last: its presence means the folder is complete
+  WriteFileAtomic(dir_ / "metrics.json", metrics.dump(2) + "\n");
+}
+
+}  // namespace triflock::io

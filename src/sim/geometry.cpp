@@ -1,0 +1,100 @@
+#include "triflock/sim/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace triflock::sim {
+
+using core::AxisOf;
+using core::Dir;
+using core::SignOf;
+
+Vec3 BoxGaps(const Box& box, Vec3 p) {
+  Vec3 g;
+  for (int a = 0; a < 3; ++a) g[a] = std::max({box.min[a] - p[a], 0.0, p[a] - box.max[a]});
+  return g;
+}
+
+double ConeToBox(const Box& box, Vec3 p, Dir dir, double tan_half) {
+  const int k = AxisOf(dir);
+  const int u = (k + 1) % 3;
+  const int v = (k + 2) % 3;
+  // the box's extent along the cone axis, in the sensor frame
+  double lo;
+  double hi;
+  if (SignOf(dir) > 0) {
+    lo = box.min[k] - p[k];
+    hi = box.max[k] - p[k];
+  } else {
+    lo = p[k] - box.max[k];
+    hi = p[k] - box.min[k];
+  }
+  if (hi < 0.0) return -1.0;
+  // nearest point of the box's cross-section to the axis
+  const double gu = std::max({box.min[u] - p[u], 0.0, p[u] - box.max[u]});
+  const double gv = std::max({box.min[v] - p[v], 0.0, p[v] - box.max[v]});
+  const double rho = std::sqrt(gu * gu + gv * gv);
+  // the nearest feasible point sits at the smallest axial distance where the
+  // cone's cross-section reaches that point: x >= rho / tan(half angle)
+  const double x = std::max({lo, 0.0, rho / tan_half});
+  if (x > hi) return -1.0;
+  return std::sqrt(x * x + rho * rho);
+}
+
+double ConeToArena(const ArenaDef& arena, Vec3 p, Dir dir, double sin_half) {
+  const int k = AxisOf(dir);
+  double best = -1.0;
+  // the face straight ahead
+  const double ahead = SignOf(dir) > 0 ? arena.max[k] - p[k] : p[k] - arena.min[k];
+  best = ahead < 0.0 ? 0.0 : ahead;
+  // the four faces beside the axis: met at the cone's edge, distance gap / sin
+  for (int a = 0; a < 3; ++a) {
+    if (a == k) continue;
+    const double gap = std::min(p[a] - arena.min[a], arena.max[a] - p[a]);
+    const double d = gap <= 0.0 ? 0.0 : gap / sin_half;
+    if (d < best) best = d;
+  }
+  return best;
+}
+
+double ConeToSphere(Vec3 c, double radius, Vec3 p, Dir dir, double cos_half, double sin_half) {
+  const int k = AxisOf(dir);
+  const Vec3 rel = c - p;
+  const double along = rel[k] * SignOf(dir);
+  const double u = rel[(k + 1) % 3];
+  const double v = rel[(k + 2) % 3];
+  const double lateral = std::sqrt(u * u + v * v);
+  const double dist2 = along * along + lateral * lateral;
+  const double r2 = radius * radius;
+  if (dist2 <= r2) return 0.0;
+  const double dist = std::sqrt(dist2);
+  // the sphere's nearest point lies along the centre direction; inside the cone?
+  if (along > 0.0 && lateral <= along * (sin_half / cos_half)) return dist - radius;
+  // otherwise the nearest point is on the cone's boundary ray toward the centre
+  const double proj = along * cos_half + lateral * sin_half;
+  if (proj <= 0.0) return -1.0;
+  const double disc = proj * proj - (dist2 - r2);
+  if (disc < 0.0) return -1.0;
+  const double s = proj - std::sqrt(disc);
+  return s < 0.0 ? 0.0 : s;
+}
+
+double DistanceToBox(const Box& box, Vec3 p) {
+  const Vec3 g = BoxGaps(box, p);
+  return std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+}
+
+double DistanceToArenaFaces(const ArenaDef& arena, Vec3 p) {
+  double best = 1e300;
+  for (int a = 0; a < 3; ++a) best = std::min({best, p[a] - arena.min[a], arena.max[a] - p[a]});
+  return best;
+}
+
+bool Contains(const Box& box, Vec3 p) {
+  for (int a = 0; a < 3; ++a) {
+    if (p[a] < box.min[a] || p[a] > box.max[a]) return false;
+  }
+  return true;
+}
+
+}  // namespace triflock::sim
