@@ -1,0 +1,167 @@
+// The field lists of scenario format 1: one list per config struct, in file
+// order, with each key's constraints. The same list drives parsing, defaults
+// (the structs' in-class initialisers), per-value validation and the resolved
+// output, so a key cannot be read but not written, or written but not checked.
+//
+// A visitor is called as v("key", field, tags...). Tags a visitor does not
+// care about are ignored. Checks that span several keys (arena min < max,
+// spacing > sensors.range, the formation tree, starts and goals in free space)
+// live in the loader, src/scenario/load.cpp.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "triflock/scenario/shapes.hpp"
+#include "triflock/sim/config.hpp"
+
+namespace triflock::scenario::fields {
+
+// --- constraint and presence tags
+struct Required {};                            // the key must be present
+struct Positive {};                            // > 0 (every element of an array)
+struct NonNegative {};                         // >= 0
+struct AtLeast { double min; };                // >= min
+struct Open { double lo; double hi; };         // lo < v < hi
+struct Closed { double lo; double hi; };       // lo <= v <= hi
+struct IntIn { std::int64_t lo; std::int64_t hi; };  // integer in [lo, hi]
+struct NonEmpty {};                            // a list with at least one entry
+struct OmitIfEmpty {};                         // resolved output leaves an empty list out
+struct SingleWaypoint {};                      // input only: one point read into a list of one
+
+// The `format` key; its only value is kFormatVersion.
+struct FormatVersion {};
+
+inline constexpr std::int64_t kMaxUavs = 10'000'000;
+inline constexpr std::int64_t kMaxForestPillars = 1'000'000;
+inline constexpr double kMaxSteps = 1e9;       // max_time / dt
+
+template <class V> void Fields(V& v, sim::SimSettings& s) {
+  v("dt", s.dt, Positive{});
+  v("max_time", s.max_time, Positive{});
+}
+
+template <class V> void Fields(V& v, sim::ArenaDef& a) {
+  v("min", a.min, Required{});
+  v("max", a.max, Required{});
+}
+
+template <class V> void Fields(V& v, sim::UavDef& u) {
+  v("radius", u.radius, Positive{});
+  v("speed", u.speed, Positive{});
+  v("boost", u.boost, AtLeast{1});
+}
+
+template <class V> void Fields(V& v, sim::SensorDef& s) {
+  v("range", s.range, Positive{});
+  v("fov_deg", s.fov_deg, Open{0, 180});
+  v("rate_hz", s.rate_hz, NonNegative{});
+  v("detect_uavs", s.detect_uavs);
+}
+
+template <class V> void Fields(V& v, sim::PlannerDef& p) {
+  v("step", p.step, Positive{});
+  v("weights", p.weights, Positive{});
+  v("accuracy", p.accuracy, Positive{});
+}
+
+template <class V> void Fields(V& v, sim::CommsDef& c) {
+  v("range", c.range, NonNegative{});
+  v("latency", c.latency, NonNegative{});
+  v("loss", c.loss, Closed{0, 1});
+}
+
+template <class V> void Fields(V& v, core::FormationLink& l) {
+  v("leader", l.leader, Required{}, IntIn{0, kMaxUavs - 1});
+  v("side", l.side, Required{});
+}
+
+template <class V> void Fields(V& v, sim::SwarmDef& s) {
+  v("count", s.count, Required{}, IntIn{1, kMaxUavs});
+  v("leader_start", s.leader_start);
+  v("spacing", s.spacing, Positive{});
+  v("half_angle_deg", s.half_angle_deg, Open{0, 90});
+  v("formation", s.formation);  // `lattice` or a list for UAVs 1..count-1
+  v("slot_tolerance", s.slot_tolerance, Positive{});
+  v("starts", s.starts, OmitIfEmpty{}, NonEmpty{});
+}
+
+template <class V> void Fields(V& v, sim::IndividualGoal& g) {
+  v("uav", g.uav, Required{}, IntIn{0, kMaxUavs - 1});
+  v("goal", g.goal, Required{});
+}
+
+template <class V> void Fields(V& v, sim::MissionDef& m) {
+  v("goal", m.waypoints, SingleWaypoint{});  // or:
+  v("waypoints", m.waypoints, NonEmpty{});
+  v("individual", m.individual, OmitIfEmpty{});
+}
+
+template <class V> void Fields(V& v, sim::Box& b) {
+  v("min", b.min, Required{});
+  v("max", b.max, Required{});
+}
+
+template <class V> void Fields(V& v, WallShape& s) {
+  v("from", s.from, Required{});
+  v("to", s.to, Required{});
+  v("height", s.height, Required{}, Positive{});
+  v("thickness", s.thickness, Positive{});
+}
+
+template <class V> void Fields(V& v, TableShape& s) {
+  v("center", s.center, Required{});
+  v("size", s.size, Required{}, Positive{});
+  v("height", s.height, Required{}, Positive{});
+  v("top", s.top, Positive{});
+  v("leg", s.leg, Positive{});
+}
+
+template <class V> void Fields(V& v, PillarShape& s) {
+  v("at", s.at, Required{});
+  v("size", s.size, Required{}, Positive{});
+  v("height", s.height, Required{}, Positive{});
+}
+
+template <class V> void Fields(V& v, ForestShape& s) {
+  v("count", s.count, Required{}, IntIn{0, kMaxForestPillars});
+  v("min", s.min, Required{});
+  v("max", s.max, Required{});
+  v("size", s.size, Required{}, Positive{});
+  v("height", s.height, Required{}, Positive{});
+  v("seed", s.seed);
+}
+
+template <class V> void Fields(V& v, sim::WorldDef& w) {
+  FormatVersion format;
+  v("format", format, Required{});
+  v("name", w.name);           // default: the file's stem
+  v("seed", w.seed);
+  v("sim", w.sim);
+  v("arena", w.arena, Required{});
+  v("uav", w.uav);
+  v("sensors", w.sensors);
+  v("planner", w.planner);
+  v("comms", w.comms);
+  v("swarm", w.swarm, Required{});
+  v("mission", w.mission, Required{});
+  v("obstacles", w.obstacles, OmitIfEmpty{});  // shapes in; boxes out
+}
+
+// Collects the keys of one field list.
+struct KeyLister {
+  std::vector<std::string_view> keys;
+  template <class T, class... Tags> void operator()(std::string_view key, T&, const Tags&...) {
+    keys.push_back(key);
+  }
+};
+
+template <class T>
+concept HasFields = requires(KeyLister& v, T& t) { Fields(v, t); };
+
+template <class Tag, class... Tags>
+inline constexpr bool kHas = (std::is_same_v<Tag, Tags> || ...);
+
+}  // namespace triflock::scenario::fields

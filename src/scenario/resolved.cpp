@@ -1,0 +1,165 @@
+// The resolved scenario (scenario.resolved.yaml) and the start positions.
+#include <fmt/format.h>
+
+#include <cassert>
+
+#include "triflock/core/formation.hpp"
+#include "triflock/scenario/fields.hpp"
+#include "triflock/scenario/scenario.hpp"
+
+namespace triflock::scenario {
+
+namespace {
+
+using core::Vec3;
+using fields::Fields;
+using fields::kHas;
+
+template <class T> struct IsVector : std::false_type {};
+template <class T> struct IsVector<std::vector<T>> : std::true_type {};
+
+// Writes one field list as YAML: sections as block mappings, values and list
+// entries in flow style. Every double is printed shortest-round-trip by fmt.
+class Writer {
+ public:
+  explicit Writer(std::string& out) : out_(out) {}
+
+  template <class T, class... Tags> void operator()(std::string_view key, T& value, const Tags&...) {
+    if constexpr (kHas<fields::SingleWaypoint, Tags...>) {
+      return;  // input only; the list it fills is written under its own key
+    } else {
+      if constexpr (IsVector<T>::value && kHas<fields::OmitIfEmpty, Tags...>) {
+        if (value.empty()) return;
+      }
+      if (flow_) {
+        if (!first_) out_ += ", ";
+        first_ = false;
+        out_ += key;
+        out_ += ": ";
+        Inline(value);
+        return;
+      }
+      out_.append(static_cast<std::size_t>(indent_), ' ');
+      out_ += key;
+      out_ += ':';
+      if constexpr (fields::HasFields<T>) {
+        out_ += '\n';
+        indent_ += 2;
+        Fields(*this, value);
+        indent_ -= 2;
+      } else if constexpr (IsVector<T>::value) {
+        if (value.empty()) {
+          out_ += " []\n";
+          return;
+        }
+        out_ += '\n';
+        for (auto& item : value) {
+          out_.append(static_cast<std::size_t>(indent_) + 2, ' ');
+          out_ += "- ";
+          if constexpr (std::is_same_v<T, std::vector<sim::Box>>) out_ += "box: ";
+          Inline(item);
+          out_ += '\n';
+        }
+      } else {
+        out_ += ' ';
+        Inline(value);
+        out_ += '\n';
+      }
+    }
+  }
+
+ private:
+  void Inline(double v) { out_ += fmt::format("{}", v); }
+  void Inline(bool v) { out_ += v ? "true" : "false"; }
+  void Inline(std::int32_t v) { out_ += fmt::format("{}", v); }
+  void Inline(std::uint64_t v) { out_ += fmt::format("{}", v); }
+  void Inline(const fields::FormatVersion&) { out_ += kFormatVersion; }
+  void Inline(core::Side side) { out_ += side == core::Side::kLeft ? "left" : "right"; }
+  void Inline(const Vec3& v) { out_ += fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
+  void Inline(const std::array<double, 3>& v) { out_ += fmt::format("[{}, {}, {}]", v[0], v[1], v[2]); }
+  void Inline(const std::string& text) {
+    // double-quoted, so any name reads back as the same string
+    out_ += '"';
+    for (const char c : text) {
+      const auto byte = static_cast<unsigned char>(c);
+      if (c == '"' || c == '\\') {
+        out_ += '\\';
+        out_ += c;
+      } else if (byte < 0x20 || byte == 0x7f) {
+        out_ += fmt::format("\\x{:02x}", byte);
+      } else {
+        out_ += c;
+      }
+    }
+    out_ += '"';
+  }
+  template <class T> void Inline(std::vector<T>& items) {
+    out_ += '[';
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (i > 0) out_ += ", ";
+      Inline(items[i]);
+    }
+    out_ += ']';
+  }
+  template <class T>
+    requires fields::HasFields<T>
+  void Inline(T& value) {
+    const bool was_flow = flow_;
+    const bool was_first = first_;
+    flow_ = true;
+    first_ = true;
+    out_ += '{';
+    Fields(*this, value);
+    out_ += '}';
+    flow_ = was_flow;
+    first_ = was_first;
+  }
+
+  std::string& out_;
+  int indent_ = 0;
+  bool flow_ = false;
+  bool first_ = true;
+};
+
+std::vector<core::FormationLink> FullLinks(const sim::SwarmDef& swarm) {
+  std::vector<core::FormationLink> links(static_cast<std::size_t>(std::max(swarm.count, 0)));
+  if (swarm.formation.empty()) {
+    core::LatticeFormation(swarm.count, links.data());
+  } else {
+    assert(swarm.formation.size() + 1 == links.size());
+    links[0] = {-1, core::Side::kLeft};
+    std::copy(swarm.formation.begin(), swarm.formation.end(), links.begin() + 1);
+  }
+  return links;
+}
+
+}  // namespace
+
+std::string ResolvedYaml(const sim::WorldDef& world) {
+  std::string out = "# resolved scenario: every value used\n";
+  Writer writer(out);
+  if (world.swarm.formation.empty() && world.swarm.count > 1) {
+    sim::WorldDef copy = world;  // the lattice written out as its explicit list
+    const auto links = FullLinks(copy.swarm);
+    copy.swarm.formation.assign(links.begin() + 1, links.end());
+    fields::Fields(writer, copy);
+  } else {
+    // the writer only reads; the field lists take mutable references for the parser's sake
+    fields::Fields(writer, const_cast<sim::WorldDef&>(world));
+  }
+  return out;
+}
+
+std::vector<sim::Vec3> StartPositions(const sim::WorldDef& world) {
+  if (!world.swarm.starts.empty()) return world.swarm.starts;
+  const std::int32_t count = std::max(world.swarm.count, 0);
+  const auto links = FullLinks(world.swarm);
+  std::vector<sim::Vec3> starts(static_cast<std::size_t>(count));
+  std::vector<std::int32_t> scratch(static_cast<std::size_t>(count));
+  core::SlotPositions(count, links.data(), world.swarm.spacing, world.swarm.half_angle_deg * core::kPi / 180.0,
+                      starts.data(), scratch.data());
+  for (sim::Vec3& start : starts) start = world.swarm.leader_start + start;
+  return starts;
+}
+
+}  // namespace triflock::scenario
