@@ -88,7 +88,7 @@ Perception Perceive(const ControllerParams& params, ControllerState* state, cons
       out.active[d] = r >= 0.0 && r <= params.sensor_range_m;
       out.reading[d] = out.active[d] ? r : kNoReading;
     }
-    out.blocked[d] = out.active[d] && out.reading[d] < params.step_m + params.clearance_m;
+    out.blocked[d] = out.active[d] && out.reading[d] < params.block_distance_m;
   }
   return out;
 }
@@ -198,8 +198,10 @@ std::int16_t StepsFor(double distance_m, double step_m) {
 }
 
 // Starts Bug-style boundary following of the obstacle that blocks `blocked`.
+// `keep_hit`: a maneuver that began at the obstacle (climb, back-out) hands
+// over to following and keeps the point where the obstacle was met.
 Decision StartFollow(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                     const Perception& s, Vec3 at, Vec3 goal, Dir blocked, Mode mode) {
+                     const Perception& s, Vec3 at, Vec3 goal, Dir blocked, Mode mode, bool keep_hit = false) {
   // side-step toward the goal's side; a follower without a lateral preference
   // turns toward its leader's side (the leader's path is known to be open).
   const int axis = AxisOf(Rotate(plane, blocked, 1));
@@ -216,7 +218,7 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   state->blocked = blocked;
   state->heading = heading;
   state->side = Rotate(plane, heading, 1) == blocked ? 1 : -1;
-  state->hit_point = at;
+  if (!keep_hit) state->hit_point = at;
   state->counter = 0;
   state->pre_turn = 0;
   // a leader side-steps at least half the spacing so its followers clear too
@@ -236,48 +238,55 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   return Move(heading, state->maneuver_mode);
 }
 
-// One step of boundary following with the obstacle on side `state->side`.
+// One step of boundary following with the obstacle on side `state->side`
+// (docs/algorithm.md, "Boundary following").
 Decision FollowStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s) {
   const Mode mode = state->maneuver_mode;
-  const std::int16_t corner = StepsFor(params.sensor_range_m, params.step_m);
-  Dir h = state->heading;
-  if (state->commit > 0 && !s.blocked[static_cast<int>(h)]) {
+  // how far to go on past a corner before turning round it: the clearance
+  // plus half a step beyond where the cone lost the corner
+  const std::int16_t corner = StepsFor(params.clearance_m + 0.5 * params.step_m, params.step_m);
+  const Dir h = state->heading;
+  const bool ahead_free = !s.blocked[static_cast<int>(h)];
+  if (state->commit > 0 && ahead_free) {
     --state->commit;
     return Move(h, mode);
   }
   state->commit = 0;
   const Dir wall = Rotate(plane, h, state->side);
-  if (s.active[static_cast<int>(wall)]) {
-    state->pre_turn = corner;  // the obstacle is beside us again
-    if (!s.blocked[static_cast<int>(h)]) return Move(h, mode);
-    // inner corner: turn away from the obstacle, then around again
+  if (!ahead_free) {
+    // going on past a corner and something else is ahead: round the corner now
+    if (state->pre_turn > 0 && !s.active[static_cast<int>(wall)] && !s.blocked[static_cast<int>(wall)]) {
+      state->heading = wall;
+      state->commit = corner;
+      state->pre_turn = 0;
+      return Move(wall, mode);
+    }
+    // inner corner: what is ahead becomes the obstacle beside us
     for (int turn = 1; turn <= 3; ++turn) {
       const Dir next = Rotate(plane, h, -state->side * turn);
       if (!s.blocked[static_cast<int>(next)]) {
         state->heading = next;
+        state->pre_turn = 0;
         return Move(next, mode);
       }
     }
     return Hover(mode);
   }
-  // the obstacle is no longer beside us: go on past its corner, then turn round it
-  if (state->pre_turn > 0 && !s.blocked[static_cast<int>(h)]) {
-    --state->pre_turn;
+  if (s.active[static_cast<int>(wall)]) {
+    state->pre_turn = corner;  // the obstacle is beside us: go along it
     return Move(h, mode);
+  }
+  // the obstacle is no longer beside us: go on past its corner, then turn round it
+  if (state->pre_turn > 0) {
+    --state->pre_turn;
+    if (state->pre_turn > 0) return Move(h, mode);
   }
   if (!s.blocked[static_cast<int>(wall)]) {
     state->heading = wall;
     state->commit = corner;
-    state->pre_turn = corner;
     return Move(wall, mode);
   }
-  if (!s.blocked[static_cast<int>(h)]) return Move(h, mode);
-  const Dir away = Rotate(plane, h, -state->side);
-  if (!s.blocked[static_cast<int>(away)]) {
-    state->heading = away;
-    return Move(away, mode);
-  }
-  return Hover(mode);
+  return Move(h, mode);
 }
 
 // The search plane's decision for a UAV standing on a lattice coordinate.
@@ -312,7 +321,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
         ++state->counter;
         return Move(climb, Mode::kAvoidMedium);
       }
-      return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidMedium);
+      return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidMedium, true);
     }
     case Maneuver::kCross: {
       const Dir back_down = DirOf(plane.n, plane.n != 2);  // toward the held coordinate
@@ -332,12 +341,12 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
         ++state->counter;
         return Move(climb, Mode::kAvoidMedium);
       }
-      return StartFollow(params, state, plane, s, at, goal, state->heading, Mode::kAvoidMedium);
+      return StartFollow(params, state, plane, s, at, goal, state->heading, Mode::kAvoidMedium, true);
     }
     case Maneuver::kBackOut: {
       const bool still_hard = cls == Mode::kAvoidHard;
       if ((!still_hard && state->counter >= 2) || state->counter >= kMaxBackOutSteps) {
-        return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard);
+        return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard, true);
       }
       ++state->counter;
       // diagonal: alternate backward and sideways (or downward, out of the plane)
@@ -352,7 +361,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
           return Move(order[i], Mode::kAvoidHard);
         }
       }
-      return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard);
+      return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard, true);
     }
     case Maneuver::kFollow: {
       Dir best = Dir::kFront;
@@ -362,6 +371,17 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       if ((free_move && cost < PlaneCost(plane, state->hit_point, goal) - kEps) || !any) {
         ResetManeuver(state);  // closer than where the obstacle was met: leave it
         break;
+      }
+      // a partition (Pi / Gamma): the obstacle closes in on two sides while the
+      // way out of the plane is free -> pass over it (medium)
+      const Dir climb = DirOf(plane.n, plane.n == 2);
+      if (cls == Mode::kAvoidMedium && s.blocked[static_cast<int>(state->heading)] &&
+          s.active[static_cast<int>(Rotate(plane, state->heading, state->side))] && !s.blocked[static_cast<int>(climb)] &&
+          state->maneuver_mode != Mode::kAvoidHard) {
+        state->maneuver = Maneuver::kClimb;
+        state->maneuver_mode = Mode::kAvoidMedium;
+        state->counter = 1;
+        return Move(climb, Mode::kAvoidMedium);
       }
       if (++state->counter > kMaxFollowSteps) {
         // this side has not led closer: try the other one from here
@@ -413,6 +433,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
         state->maneuver = Maneuver::kClimb;
         state->maneuver_mode = Mode::kAvoidMedium;
         state->blocked = best_blocked;
+        state->hit_point = at;
         state->counter = 1;
         return Move(climb, Mode::kAvoidMedium);
       }
@@ -422,6 +443,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       state->maneuver = Maneuver::kBackOut;
       state->maneuver_mode = Mode::kAvoidHard;
       state->blocked = best_blocked;
+      state->hit_point = at;
       state->counter = 0;
       // the sideways part of the diagonal goes toward the goal's side
       const int axis = AxisOf(Rotate(plane, best_blocked, 1));

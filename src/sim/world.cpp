@@ -110,7 +110,10 @@ World BuildWorld(const WorldDef& def) {
     p.accuracy_m = def.planner.accuracy;
     p.sensor_range_m = def.sensors.range;
     p.clearance_m = 1.5 * def.uav.radius;
-    p.keep_out_m = 1.25 * def.uav.radius;
+    // blocked below the distance at which a seen point could pass closer than
+    // the clearance: on the axis after one step, or at the cone's edge abeam
+    p.block_distance_m = std::max(def.planner.step + p.clearance_m, p.clearance_m / w.sin_half);
+    p.keep_out_m = p.clearance_m;
     p.speed_mps = def.uav.speed;
     p.boost = def.uav.boost;
     p.leader = w.links[i].leader;

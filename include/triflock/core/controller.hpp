@@ -54,8 +54,9 @@ struct ControllerParams {
   double weights[3] = {4.0, 2.0, 2.0};   // A, B, C of the coordinate cost
   double accuracy_m = 0.1;               // a goal is reached within this distance
   double sensor_range_m = 0.5;           // S_d: a reading at or below it is "active"
-  double clearance_m = 0.15;             // a move is blocked when it would leave less than this
-  double keep_out_m = 0.125;             // a reading below it makes the UAV back away first
+  double clearance_m = 0.15;             // least distance a move may leave to what a sensor sees
+  double block_distance_m = 0.39;        // a direction whose reading is below this is blocked
+  double keep_out_m = 0.15;              // a reading below it makes the UAV back away first
   // vehicle
   double speed_mps = 0.5;
   double boost = 2.0;                    // follower catch-up speed factor
