@@ -574,9 +574,11 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   state->mode = decision.mode;
 
   // open-loop messaging: a leader sends its new coordinate unless avoiding (NULL)
-  const bool leads = IsTeamLeader(params) || params.relays;
-  if (leads && !state->dissolved && decision.move && Classify(plane, s) == Mode::kCruise &&
-      state->maneuver == Maneuver::kNone) {
+  // after the dissolve a relay goes on guiding its followers to its own final
+  // slot; they learn of the dissolve once it is there (ControllerStep)
+  const bool guides = IsTeamLeader(params) ? !state->dissolved
+                                           : params.relays && (!state->dissolved || !params.has_individual_goal);
+  if (guides && decision.move && Classify(plane, s) == Mode::kCruise && state->maneuver == Maneuver::kNone) {
     out->send = true;
     out->message = MakeMessage(params, state, MessageKind::kPosition, state->target);
   }
@@ -663,10 +665,11 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     }
   }
 
-  // dissolve beacon: the team leader (and every relay) repeats the dissolve
-  // message so followers behind a lost packet still learn it
-  if (state->dissolved && (IsTeamLeader(params) || params.relays) && input.time_s >= state->next_beacon_s &&
-      !out.send) {
+  // dissolve beacon: the team leader, and every relay once it holds its final
+  // slot (or leaves for its own goal), repeats the dissolve message so
+  // followers behind a lost packet still learn it
+  const bool forwards = IsTeamLeader(params) || (params.relays && (state->goal_reached || params.has_individual_goal));
+  if (state->dissolved && forwards && input.time_s >= state->next_beacon_s && !out.send) {
     out.send = true;
     out.message = MakeMessage(params, state, MessageKind::kDissolve, state->target);
     state->next_beacon_s = input.time_s + params.dissolve_repeat_s;

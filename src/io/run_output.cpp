@@ -211,7 +211,7 @@ void RunRecorder::Record(const sim::Simulation& sim) {
     const auto j = EventJson(e);
     events_buffer_ += j.dump();
     events_buffer_ += '\n';
-    if (report_events_.size() < kMaxReportEvents) report_events_.push_back(j);
+    if (report_events_.size() < kMaxReportEvents) report_events_.push_back(nlohmann::json::parse(j.dump()));
   }
   messages_since_frame_ += s.messages_sent;
   if (frames_seen_++ % stride_ == 0) KeepFrame(sim);
