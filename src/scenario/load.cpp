@@ -196,14 +196,27 @@ class Document {
 void CheckText(std::string_view text, const std::string& file) {
   int line = 1;
   int column = 1;
+  bool indenting = true;  // still in the line's leading whitespace
+  int tab_column = 0;     // column of a tab in it, or 0
   for (std::size_t i = 0; i < text.size();) {
     const auto byte = static_cast<unsigned char>(text[i]);
     std::size_t length = 1;
     if (byte == '\n') {
       ++line;
       column = 1;
+      indenting = true;
+      tab_column = 0;
       ++i;
       continue;
+    }
+    if (indenting) {
+      if (byte == '\t' && tab_column == 0) tab_column = column;
+      if (byte != ' ' && byte != '\t' && byte != '\r') {
+        indenting = false;
+        if (tab_column != 0 && byte != '#') {
+          throw ScenarioError(file, line, tab_column, "", "a tab indents this line; YAML indents with spaces");
+        }
+      }
     }
     if ((byte < 0x20 && byte != '\t' && byte != '\r') || byte == 0x7f) {
       throw ScenarioError(file, line, column, "",
@@ -437,24 +450,12 @@ class Parser {
 
   template <std::size_t N, class... Tags>
   void Read(const Path& path, const YAML::Node& node, std::array<double, N>& out, const Tags&... tags) {
-    const char* shape = N == 3 ? "[x, y, z]" : "[x, y]";
-    if (!node.IsSequence()) {
-      doc_.FailNode(path, node, fmt::format("expected a list of {} numbers {}, got {}", N, shape, Kind(node)));
-    }
-    if (node.size() != N) {
-      doc_.FailNode(path, node, fmt::format("expected {} numbers {}, got {}", N, shape, node.size()));
-    }
-    for (std::size_t i = 0; i < N; ++i) {
-      const Path item = Item(path, i);
-      const YAML::Node element = node[i];
-      out[i] = Number(item, element);
-      Check(item, element, out[i], tags...);
-    }
+    Numbers(path, node, out, N == 2 ? "[x, y]" : "", tags...);
   }
 
   template <class... Tags> void Read(const Path& path, const YAML::Node& node, Vec3& out, const Tags&... tags) {
     std::array<double, 3> xyz{};
-    Read(path, node, xyz, tags...);
+    Numbers(path, node, xyz, "[x, y, z]", tags...);
     out = {xyz[0], xyz[1], xyz[2]};
   }
 
@@ -497,6 +498,25 @@ class Parser {
   const Document& doc() const { return doc_; }
 
  private:
+  // a list of exactly N numbers; `shape` names the form in messages ("[x, y]")
+  template <std::size_t N, class... Tags>
+  void Numbers(const Path& path, const YAML::Node& node, std::array<double, N>& out, std::string_view shape_name,
+               const Tags&... tags) {
+    const std::string shape = shape_name.empty() ? std::string() : fmt::format(" {}", shape_name);
+    if (!node.IsSequence()) {
+      doc_.FailNode(path, node, fmt::format("expected a list of {} numbers{}, got {}", N, shape, Kind(node)));
+    }
+    if (node.size() != N) {
+      doc_.FailNode(path, node, fmt::format("expected {} numbers{}, got {}", N, shape, node.size()));
+    }
+    for (std::size_t i = 0; i < N; ++i) {
+      const Path item = Item(path, i);
+      const YAML::Node element = node[i];
+      out[i] = Number(item, element);
+      Check(item, element, out[i], tags...);
+    }
+  }
+
   template <class T, class... Tags> void Check(const Path& path, const YAML::Node& node, [[maybe_unused]] T value, const Tags&... tags) {
     (CheckOne(path, node, value, tags), ...);
   }
@@ -1157,11 +1177,15 @@ sim::WorldDef LoadScenarioText(std::string_view text, std::string_view file_name
   world.name = std::filesystem::path(std::string(file_name)).stem().string();
   // the format first: a file of another version fails on that, not on its keys
   {
-    auto [depth, node] = doc.Deepest({"format"});
-    if (depth == 0) doc.Fail({"format"}, doc.Locate({}, doc.root, false), "required key missing (format: triflock/1)");
-    if (node.IsNull()) doc.FailAt({"format"}, "missing value (format: triflock/1)");
+    const Path key{"format"};
+    const YAML::Node& root = doc.root;
+    auto entry = std::find_if(root.begin(), root.end(), [](const auto& pair) {
+      return pair.first.IsScalar() && pair.first.Scalar() == "format";
+    });
+    if (entry == root.end()) doc.Fail(key, doc.Locate({}, root, false), "required key missing (format: triflock/1)");
+    if (entry->second.IsNull()) doc.FailNode(key, entry->first, "missing value (format: triflock/1)", true);
     fields::FormatVersion format;
-    parser.Read({"format"}, node, format);
+    parser.Read(key, entry->second, format);
   }
   parser.Struct({}, doc.root, world);
   if (options.seed) world.seed = *options.seed;

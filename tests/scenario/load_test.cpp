@@ -1,0 +1,270 @@
+// Loading scenario format 1: defaults, required keys, overrides, --seed,
+// start positions and the error format.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "triflock/core/formation.hpp"
+#include "triflock/scenario/scenario.hpp"
+
+namespace triflock::scenario {
+namespace {
+
+constexpr const char* kMinimal =
+    "format: triflock/1\n"
+    "arena: {min: [-5, -5, 0], max: [15, 5, 3]}\n"
+    "swarm: {count: 5}\n"
+    "mission: {goal: [12, 0, 1.2]}\n";
+
+ScenarioError LoadError(std::string_view text, const LoadOptions& options = {}, std::string_view file = "t.yaml") {
+  try {
+    LoadScenarioText(text, file, options);
+  } catch (const ScenarioError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "loaded, but must be rejected:\n" << text;
+  return ScenarioError("", 0, 0, "", "");
+}
+
+TEST(ScenarioLoad, MinimalScenarioTakesEveryDefault) {
+  const sim::WorldDef world = LoadScenarioText(kMinimal, "scenarios/minimal.yaml");
+  const sim::WorldDef defaults;
+  EXPECT_EQ(world.name, "minimal");  // the file's stem
+  EXPECT_EQ(world.seed, 1u);
+  EXPECT_EQ(world.sim.dt, 0.02);
+  EXPECT_EQ(world.sim.max_time, 300);
+  EXPECT_EQ(world.arena.min, (sim::Vec3{-5, -5, 0}));
+  EXPECT_EQ(world.arena.max, (sim::Vec3{15, 5, 3}));
+  EXPECT_EQ(world.uav.radius, 0.1);
+  EXPECT_EQ(world.uav.speed, 0.5);
+  EXPECT_EQ(world.uav.boost, 2.0);
+  EXPECT_EQ(world.sensors.range, 0.5);
+  EXPECT_EQ(world.sensors.fov_deg, 45);
+  EXPECT_EQ(world.sensors.rate_hz, 0);
+  EXPECT_TRUE(world.sensors.detect_uavs);
+  EXPECT_EQ(world.planner.step, 0.1);
+  EXPECT_EQ(world.planner.weights, (std::array<double, 3>{4, 2, 2}));
+  EXPECT_EQ(world.planner.accuracy, 0.1);
+  EXPECT_EQ(world.comms.range, 30);
+  EXPECT_EQ(world.comms.latency, 0.0);
+  EXPECT_EQ(world.comms.loss, 0.0);
+  EXPECT_EQ(world.swarm.count, 5);
+  EXPECT_EQ(world.swarm.leader_start, defaults.swarm.leader_start);
+  EXPECT_EQ(world.swarm.spacing, 1.0);
+  EXPECT_EQ(world.swarm.half_angle_deg, 30);
+  EXPECT_EQ(world.swarm.slot_tolerance, 0.25);
+  EXPECT_TRUE(world.swarm.starts.empty());
+  ASSERT_EQ(world.mission.waypoints.size(), 1u);
+  EXPECT_EQ(world.mission.waypoints[0], (sim::Vec3{12, 0, 1.2}));
+  EXPECT_TRUE(world.mission.individual.empty());
+  EXPECT_TRUE(world.obstacles.empty());
+}
+
+TEST(ScenarioLoad, LatticeIsResolvedToItsExplicitLinks) {
+  const sim::WorldDef world = LoadScenarioText(kMinimal, "m.yaml");
+  ASSERT_EQ(world.swarm.formation.size(), 4u);
+  core::FormationLink links[5];
+  core::LatticeFormation(5, links);
+  for (int uav = 1; uav < 5; ++uav) {
+    EXPECT_EQ(world.swarm.formation[uav - 1].leader, links[uav].leader);
+    EXPECT_EQ(world.swarm.formation[uav - 1].side, links[uav].side);
+  }
+  // the paper's layout: 0 leads 1 (left) and 2 (right); 1 leads 3 and 4
+  EXPECT_EQ(world.swarm.formation[2].leader, 1);
+  EXPECT_EQ(world.swarm.formation[3].side, core::Side::kRight);
+}
+
+TEST(ScenarioLoad, ExplicitFormationAndWaypoints) {
+  const sim::WorldDef world = LoadScenarioText(
+      "format: triflock/1\n"
+      "name: chain\n"
+      "arena: {min: [-5, -5, 0], max: [15, 5, 3]}\n"
+      "swarm:\n"
+      "  count: 4\n"
+      "  formation:\n"
+      "    - {leader: 0, side: right}\n"
+      "    - {leader: 1, side: right}\n"
+      "    - {leader: 2, side: right}\n"
+      "mission:\n"
+      "  waypoints: [[5, 0, 1.2], [10, 2, 1.5]]\n"
+      "  individual:\n"
+      "    - {uav: 3, goal: [12, -2, 0.5]}\n",
+      "x.yaml");
+  EXPECT_EQ(world.name, "chain");
+  ASSERT_EQ(world.swarm.formation.size(), 3u);
+  EXPECT_EQ(world.swarm.formation[2].leader, 2);
+  EXPECT_EQ(world.swarm.formation[2].side, core::Side::kRight);
+  ASSERT_EQ(world.mission.waypoints.size(), 2u);
+  EXPECT_EQ(world.mission.waypoints[1], (sim::Vec3{10, 2, 1.5}));
+  ASSERT_EQ(world.mission.individual.size(), 1u);
+  EXPECT_EQ(world.mission.individual[0].uav, 3);
+  EXPECT_EQ(world.mission.individual[0].goal, (sim::Vec3{12, -2, 0.5}));
+}
+
+TEST(ScenarioLoad, StartPositionsFollowTheSlots) {
+  const sim::WorldDef world = LoadScenarioText(kMinimal, "m.yaml");
+  const std::vector<sim::Vec3> starts = StartPositions(world);
+  ASSERT_EQ(starts.size(), 5u);
+  EXPECT_EQ(starts[0], world.swarm.leader_start);
+  // theta = 30 degrees: the leader and its two followers form an equilateral triangle of side I_d
+  const auto distance = [](sim::Vec3 a, sim::Vec3 b) { return std::sqrt(core::Dot(a - b, a - b)); };
+  EXPECT_NEAR(distance(starts[0], starts[1]), 1.0, 1e-12);
+  EXPECT_NEAR(distance(starts[0], starts[2]), 1.0, 1e-12);
+  EXPECT_NEAR(distance(starts[1], starts[2]), 1.0, 1e-12);
+  EXPECT_GT(starts[1].y, 0);  // left is +y
+  EXPECT_LT(starts[2].y, 0);
+  EXPECT_NEAR(distance(starts[1], starts[3]), 1.0, 1e-12);  // UAV 1 leads 3 and 4
+  EXPECT_NEAR(distance(starts[1], starts[4]), 1.0, 1e-12);
+  for (const sim::Vec3& start : starts) EXPECT_EQ(start.z, 1.2);
+}
+
+TEST(ScenarioLoad, ExplicitStartsAreKept) {
+  const sim::WorldDef world = LoadScenarioText(
+      "format: triflock/1\n"
+      "arena: {min: [-5, -5, 0], max: [15, 5, 3]}\n"
+      "swarm: {count: 3, starts: [[0, 0, 1], [-2, 3, 1], [-2, -3, 0.5]]}\n"
+      "mission: {goal: [12, 0, 1.2]}\n",
+      "s.yaml");
+  ASSERT_EQ(world.swarm.starts.size(), 3u);
+  EXPECT_EQ(StartPositions(world), world.swarm.starts);
+  EXPECT_EQ(world.swarm.starts[2], (sim::Vec3{-2, -3, 0.5}));
+}
+
+TEST(ScenarioLoad, WhatNamesFileLineColumnAndKey) {
+  const ScenarioError error = LoadError(
+      "format: triflock/1\n"
+      "arena: {min: [-5, -5, 0], max: [15, 5, 3]}\n"
+      "swarm:\n"
+      "  count: 5\n"
+      "  spacing: 0.4\n"
+      "mission: {goal: [12, 0, 1.2]}\n",
+      {}, "table.yaml");
+  EXPECT_STREQ(error.what(), "table.yaml:5:12: swarm.spacing: must exceed sensors.range (0.5)");
+  EXPECT_EQ(error.file, "table.yaml");
+  EXPECT_EQ(error.line, 5);
+  EXPECT_EQ(error.column, 12);
+  EXPECT_EQ(error.key, "swarm.spacing");
+  EXPECT_EQ(error.message, "must exceed sensors.range (0.5)");
+}
+
+TEST(ScenarioLoad, UnknownKeySuggestsTheNearestName) {
+  const ScenarioError error = LoadError(std::string(kMinimal) + "sim: {dtt: 0.01}\n");
+  EXPECT_EQ(error.key, "sim.dtt");
+  EXPECT_EQ(error.line, 5);
+  EXPECT_EQ(error.column, 7);
+  EXPECT_NE(error.message.find("did you mean `dt`"), std::string::npos) << error.message;
+}
+
+TEST(ScenarioLoad, QuotedNamesAndNumbersWithSigns) {
+  const sim::WorldDef world = LoadScenarioText(
+      "format: \"triflock/1\"\n"
+      "name: 'a: name # with symbols'\n"
+      "seed: +42\n"
+      "arena: {min: [-5, -5, -0.0], max: [+15, 5e0, 3.]}\n"
+      "swarm: {count: 5}\n"
+      "mission: {goal: [12, 0, 1.2]}\n",
+      "q.yaml");
+  EXPECT_EQ(world.name, "a: name # with symbols");
+  EXPECT_EQ(world.seed, 42u);
+  EXPECT_EQ(world.arena.max, (sim::Vec3{15, 5, 3}));
+}
+
+TEST(ScenarioLoad, SeedAcceptsTheFullUnsignedRange) {
+  const sim::WorldDef world =
+      LoadScenarioText(std::string(kMinimal) + "seed: 18446744073709551615\n", "s.yaml");
+  EXPECT_EQ(world.seed, 18446744073709551615ull);
+}
+
+TEST(ScenarioOverrides, SetReplacesValuesBeforeValidation) {
+  LoadOptions options;
+  options.overrides = {"swarm.count=15", "planner.weights=[1, 2, 3]", "sim.dt=0.01", "name=renamed",
+                       "sensors.detect_uavs=false"};
+  const sim::WorldDef world = LoadScenarioText(kMinimal, "m.yaml", options);
+  EXPECT_EQ(world.swarm.count, 15);
+  EXPECT_EQ(world.swarm.formation.size(), 14u);
+  EXPECT_EQ(world.planner.weights, (std::array<double, 3>{1, 2, 3}));
+  EXPECT_EQ(world.sim.dt, 0.01);  // `sim` was not in the file: the override creates it
+  EXPECT_EQ(world.name, "renamed");
+  EXPECT_FALSE(world.sensors.detect_uavs);
+}
+
+TEST(ScenarioOverrides, LaterOverridesWinAndListsCanBeIndexed) {
+  LoadOptions options;
+  options.overrides = {"swarm.spacing=2", "swarm={count: 3, spacing: 1.5}", "swarm.count=4",
+                       "obstacles[0].box.max=[6, 1, 2]", "obstacles.1.pillar.height=2.5"};
+  const sim::WorldDef world = LoadScenarioText(std::string(kMinimal) +
+                                                   "obstacles:\n"
+                                                   "  - box: {min: [4, -1, 0], max: [5, 1, 2]}\n"
+                                                   "  - pillar: {at: [3, 1], size: 0.2, height: 3}\n",
+                                               "m.yaml", options);
+  EXPECT_EQ(world.swarm.spacing, 1.5);
+  EXPECT_EQ(world.swarm.count, 4);
+  ASSERT_EQ(world.obstacles.size(), 2u);
+  EXPECT_EQ(world.obstacles[0].max, (sim::Vec3{6, 1, 2}));
+  EXPECT_EQ(world.obstacles[1].max.z, 2.5);
+}
+
+TEST(ScenarioOverrides, ErrorsPointIntoTheOverrideText) {
+  LoadOptions options;
+  options.overrides = {"planner.weights=[4, 2, x]"};
+  ScenarioError error = LoadError(kMinimal, options);
+  EXPECT_EQ(error.file, "--set");
+  EXPECT_EQ(error.line, 1);
+  EXPECT_EQ(error.column, 24);
+  EXPECT_EQ(error.key, "planner.weights[2]");
+
+  options.overrides = {"sim.dtt=1"};
+  error = LoadError(kMinimal, options);
+  EXPECT_EQ(error.file, "--set");
+  EXPECT_EQ(error.column, 5);
+  EXPECT_EQ(error.key, "sim.dtt");
+  EXPECT_EQ(std::string(error.what()).rfind("--set:1:5: sim.dtt: unknown key", 0), 0u) << error.what();
+
+  options.overrides = {"swarm.spacing=0.3"};
+  error = LoadError(kMinimal, options);
+  EXPECT_STREQ(error.what(), "--set:1:15: swarm.spacing: must exceed sensors.range (0.5)");
+
+  options.overrides = {"swarm.count"};
+  error = LoadError(kMinimal, options);
+  EXPECT_EQ(error.file, "--set");
+  EXPECT_EQ(error.column, 1);
+
+  options.overrides = {"swarm..count=3"};
+  error = LoadError(kMinimal, options);
+  EXPECT_EQ(error.column, 7);
+
+  options.overrides = {"obstacles[3].box.min=[0, 0, 0]"};
+  error = LoadError(std::string(kMinimal) + "obstacles: []\n", options);
+  EXPECT_EQ(error.column, 10);
+  EXPECT_EQ(error.key, "obstacles[3].box.min");
+
+  options.overrides = {"mission.goal=[1, 2"};
+  error = LoadError(kMinimal, options);
+  EXPECT_EQ(error.file, "--set");
+  EXPECT_EQ(error.key, "mission.goal");
+
+  options.overrides = {"swarm.count.x=1"};
+  error = LoadError(kMinimal, options);
+  EXPECT_EQ(error.column, 13);
+}
+
+TEST(ScenarioOverrides, ErrorsInFileKeysStayInTheFile) {
+  LoadOptions options;
+  options.overrides = {"sim.dt=0.01"};
+  const ScenarioError error = LoadError(std::string(kMinimal) + "sim: {dt: 0.02, max_time: -1}\n", options);
+  EXPECT_EQ(error.file, "t.yaml");
+  EXPECT_EQ(error.line, 5);
+  EXPECT_EQ(error.key, "sim.max_time");
+}
+
+TEST(ScenarioSeed, SeedOptionOverridesTheFileAndSet) {
+  LoadOptions options;
+  options.overrides = {"seed=5"};
+  EXPECT_EQ(LoadScenarioText(std::string(kMinimal) + "seed: 3\n", "m.yaml", options).seed, 5u);
+  options.seed = 99;
+  EXPECT_EQ(LoadScenarioText(std::string(kMinimal) + "seed: 3\n", "m.yaml", options).seed, 99u);
+}
+
+}  // namespace
+}  // namespace triflock::scenario
