@@ -44,6 +44,7 @@ else()
   add_custom_command(
     OUTPUT "${_triflock_npm_stamp}"
     COMMAND "${TRIFLOCK_NPM}" ci --no-audit --no-fund
+    COMMAND "${CMAKE_COMMAND}" -E touch "${_triflock_npm_stamp}"
     WORKING_DIRECTORY "${_triflock_viewer_dir}"
     DEPENDS "${_triflock_viewer_dir}/package.json" "${_triflock_viewer_dir}/package-lock.json"
     COMMENT "Installing the viewer's npm packages (npm ci in viewer/)"
