@@ -4,9 +4,9 @@ format: triflock/1
 name: lattice-63
 seed: 3
 sim:      { max_time: 300 }
-arena:    { min: [-12, -9, 0], max: [34, 9, 3] }
+arena:    { min: [-12, -9, 0], max: [42, 9, 3] }
 swarm:    { count: 63, leader_start: [0, 0, 1.2] }
-mission:  { goal: [28, 0, 1.2] }
+mission:  { goal: [36, 0, 1.2] }
 obstacles:
   - box:    { min: [6, -2.0, 0], max: [7, 0.5, 1.8] }
   - wall:   { from: [14, -9], to: [14, -4], height: 3, thickness: 0.2 }

@@ -187,6 +187,8 @@ bool GreedyMove(const ControllerParams& params, const Plane& plane, const Percep
 
 void ResetManeuver(ControllerState* state) {
   state->maneuver = Maneuver::kNone;
+  state->climb_failed = false;
+  state->left_hit = false;
   state->counter = 0;
   state->commit = 0;
   state->pre_turn = 0;
@@ -219,6 +221,7 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   state->heading = heading;
   state->side = Rotate(plane, heading, 1) == blocked ? 1 : -1;
   if (!keep_hit) state->hit_point = at;
+  state->left_hit = false;
   state->counter = 0;
   state->pre_turn = 0;
   // a leader side-steps at least half the spacing so its followers clear too
@@ -321,6 +324,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
         ++state->counter;
         return Move(climb, Mode::kAvoidMedium);
       }
+      state->climb_failed = true;  // no way over: go round instead
       return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidMedium, true);
     }
     case Maneuver::kCross: {
@@ -372,10 +376,37 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
         ResetManeuver(state);  // closer than where the obstacle was met: leave it
         break;
       }
+      // a follower close to its slot settles for it: the residual is formation
+      // error, and the slot moves on with the leader anyway
+      if (is_slot && !state->dissolved) {
+        const Vec3 delta = goal - at;
+        if (Dot(delta, delta) <= params.spacing_m * params.spacing_m) {
+          ResetManeuver(state);
+          return Hover(Mode::kWait);
+        }
+      }
+      // back round to where the obstacle was met without getting closer: the
+      // obstacle has been circled; try the other way round from here
+      const double ha = at[plane.a] - state->hit_point[plane.a];
+      const double hb = at[plane.b] - state->hit_point[plane.b];
+      const double from_hit2 = ha * ha + hb * hb;
+      if (from_hit2 > 4.0 * params.step_m * params.step_m) {
+        state->left_hit = true;
+      } else if (state->left_hit && from_hit2 < 0.25 * params.step_m * params.step_m) {
+        state->side = static_cast<std::int8_t>(-state->side);
+        state->heading = Opposite(state->heading);
+        state->left_hit = false;
+        state->counter = 0;
+      }
+      // out of the plane after a climb that failed: return to the held coordinate first
+      if (off_hold) {
+        const Dir toward = DirOf(plane.n, held > at[plane.n]);
+        if (!s.blocked[static_cast<int>(toward)]) return Move(toward, state->maneuver_mode);
+      }
       // a partition (Pi / Gamma): the obstacle closes in on two sides while the
-      // way out of the plane is free -> pass over it (medium)
+      // way out of the plane is free -> pass over it (medium), once per maneuver
       const Dir climb = DirOf(plane.n, plane.n == 2);
-      if (cls == Mode::kAvoidMedium && s.blocked[static_cast<int>(state->heading)] &&
+      if (cls == Mode::kAvoidMedium && !state->climb_failed && s.blocked[static_cast<int>(state->heading)] &&
           s.active[static_cast<int>(Rotate(plane, state->heading, state->side))] && !s.blocked[static_cast<int>(climb)] &&
           state->maneuver_mode != Mode::kAvoidHard) {
         state->maneuver = Maneuver::kClimb;
@@ -388,6 +419,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
         state->side = static_cast<std::int8_t>(-state->side);
         state->heading = Opposite(state->heading);
         state->hit_point = at;
+        state->left_hit = false;
         state->counter = 0;
       }
       return FollowStep(params, state, plane, s);
@@ -647,14 +679,15 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     Decide(params, state, input, s, goal_changed, &decided);
     if (decided.send || !out.send) out = decided;
   } else {
-    // safety reflex: something closer in the direction of travel than a static
-    // obstacle seen at the last decision could be. Go back where we came from.
+    // safety reflex: something closer in the direction of travel than any
+    // static obstacle that was clear at the last decision can be now (it
+    // moved in: another UAV, or a corner from a blind spot). Go back.
     const Vec3 delta = state->target - input.position;
     for (int d = 0; d < kDirCount; ++d) {
       const Dir dir = static_cast<Dir>(d);
       const double along = delta[AxisOf(dir)] * SignOf(dir);
       if (along <= kEps || !s.active[d]) continue;
-      if (s.reading[d] < params.clearance_m + along - 1e-6) {
+      if (s.reading[d] < params.block_distance_m - (params.step_m - along) - 1e-6) {
         const Vec3 back = state->origin;
         state->origin = state->target;
         state->target = back;
