@@ -1194,6 +1194,10 @@ sim::WorldDef LoadScenarioText(std::string_view text, std::string_view file_name
 }
 
 sim::WorldDef LoadScenarioFile(const std::filesystem::path& path, const LoadOptions& options) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw ScenarioError(path.string(), 0, 0, "", "cannot read the file: it is a directory");
+  }
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {
     throw ScenarioError(path.string(), 0, 0, "", fmt::format("cannot read the file: {}", std::strerror(errno)));

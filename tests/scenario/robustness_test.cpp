@@ -1,0 +1,93 @@
+// Damaged scenarios either load or fail with a ScenarioError that has a
+// position: never another exception, never a crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "triflock/scenario/scenario.hpp"
+
+namespace triflock::scenario {
+namespace {
+
+constexpr const char* kBase =
+    "format: triflock/1\n"
+    "seed: 3\n"
+    "sim: {dt: 0.02, max_time: 60}\n"
+    "arena: {min: [-5, -4, 0], max: [14, 4, 3]}\n"
+    "sensors: {range: 0.5, fov_deg: 45}\n"
+    "swarm:\n"
+    "  count: 4\n"
+    "  formation:\n"
+    "    - {leader: 0, side: left}\n"
+    "    - {leader: 0, side: right}\n"
+    "    - {leader: 1, side: left}\n"
+    "mission:\n"
+    "  waypoints: [[6, 0, 1.2], [12, 0, 1.2]]\n"
+    "  individual:\n"
+    "    - {uav: 3, goal: [12, 2, 0.5]}\n"
+    "obstacles:\n"
+    "  - box: {min: [4, -1, 0], max: [5, 1, 2]}\n"
+    "  - table: {center: [9, 2], size: [1.2, 0.8], height: 0.75}\n"
+    "  - forest: {count: 20, min: [2, -3], max: [10, 3], size: 0.2, height: 3}\n";
+
+TEST(ScenarioRobustness, MutatedScenariosFailCleanly) {
+  const char* tokens[] = {"[", "]", "{", "}", ":", ",", "- ", " ", "\n", "*a", "&a ", "1e9", "-1", ".nan", "0",
+                          "x", "'", "\"", "#", "  ", "lattice", "left", "[1, 2, 3]", "{a: 1}", "~", "!!str ",
+                          "---\n", "? ", "|\n", "100000000000", "\t", "\xc3"};
+  std::mt19937_64 random(20240601);
+  int loaded = 0;
+  for (int iteration = 0; iteration < 3000; ++iteration) {
+    std::string text = kBase;
+    const int edits = 1 + static_cast<int>(random() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = random() % (text.size() + 1);
+      switch (random() % 3) {
+        case 0: text.insert(at, tokens[random() % std::size(tokens)]); break;
+        case 1: text.erase(at, random() % 6); break;
+        default:
+          if (at < text.size()) text[at] = static_cast<char>(32 + random() % 95);
+      }
+    }
+    try {
+      LoadScenarioText(text, "mutated.yaml");
+      ++loaded;
+    } catch (const ScenarioError& error) {
+      EXPECT_GE(error.line, 1) << error.what() << "\n" << text;
+      EXPECT_GE(error.column, 1) << error.what() << "\n" << text;
+    } catch (const std::exception& error) {
+      ADD_FAILURE() << "not a ScenarioError: " << error.what() << "\n" << text;
+    }
+  }
+  EXPECT_GT(loaded, 0);  // some mutations are harmless (a comment, a space)
+}
+
+TEST(ScenarioRobustness, DirectoryIsNotAScenario) {
+  try {
+    LoadScenarioFile(std::filesystem::path(TRIFLOCK_SOURCE_DIR) / "tests");
+    FAIL() << "a directory loaded";
+  } catch (const ScenarioError& error) {
+    EXPECT_EQ(error.line, 0);
+  }
+}
+
+TEST(ScenarioRobustness, LargeLatticeLoads) {
+  // 100 000 UAVs: the lattice, its slots and the start checks scale linearly
+  const sim::WorldDef world = LoadScenarioText(
+      "format: triflock/1\n"
+      "arena: {min: [-400, -300, 0], max: [20, 300, 3]}\n"
+      "swarm: {count: 100000, leader_start: [0, 0, 1.2]}\n"
+      "mission: {goal: [15, 0, 1.2]}\n"
+      "obstacles:\n"
+      "  - forest: {count: 20000, min: [-390, -250], max: [10, 250], size: 0.2, height: 3, seed: 2}\n",
+      "large.yaml");
+  EXPECT_EQ(world.swarm.formation.size(), 99999u);
+  EXPECT_GT(world.obstacles.size(), 10000u);
+  EXPECT_EQ(StartPositions(world).size(), 100000u);
+}
+
+}  // namespace
+}  // namespace triflock::scenario
