@@ -188,7 +188,7 @@ bool GreedyMove(const ControllerParams& params, const Plane& plane, const Percep
 void ResetManeuver(ControllerState* state) {
   state->maneuver = Maneuver::kNone;
   state->climb_failed = false;
-  state->left_hit = false;
+  state->loop_flipped = false;
   state->counter = 0;
   state->commit = 0;
   state->pre_turn = 0;
@@ -221,7 +221,9 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   state->heading = heading;
   state->side = Rotate(plane, heading, 1) == blocked ? 1 : -1;
   if (!keep_hit) state->hit_point = at;
-  state->left_hit = false;
+  state->loop_mark = at;
+  state->loop_power = 1;
+  state->loop_steps = 0;
   state->counter = 0;
   state->pre_turn = 0;
   // a leader side-steps at least half the spacing so its followers clear too
@@ -385,18 +387,29 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
           return Hover(Mode::kWait);
         }
       }
-      // back round to where the obstacle was met without getting closer: the
-      // obstacle has been circled; try the other way round from here
-      const double ha = at[plane.a] - state->hit_point[plane.a];
-      const double hb = at[plane.b] - state->hit_point[plane.b];
-      const double from_hit2 = ha * ha + hb * hb;
-      if (from_hit2 > 4.0 * params.step_m * params.step_m) {
-        state->left_hit = true;
-      } else if (state->left_hit && from_hit2 < 0.25 * params.step_m * params.step_m) {
-        state->side = static_cast<std::int8_t>(-state->side);
-        state->heading = Opposite(state->heading);
-        state->left_hit = false;
-        state->counter = 0;
+      // a closed loop without getting closer (Brent's cycle detection, O(1)
+      // memory): the obstacle has been circled, or it moves with us (another
+      // UAV). The team leader tries the other way round once; after that, or
+      // for a follower, plain cost descent takes over again from here.
+      if (Abs(at.x - state->loop_mark.x) < kEps && Abs(at.y - state->loop_mark.y) < kEps &&
+          Abs(at.z - state->loop_mark.z) < kEps) {
+        if (IsTeamLeader(params) && !state->loop_flipped) {
+          state->side = static_cast<std::int8_t>(-state->side);
+          state->heading = Opposite(state->heading);
+          state->loop_flipped = true;
+          state->hit_point = at;
+          state->loop_power = 1;
+          state->loop_steps = 0;
+        } else {
+          ResetManeuver(state);
+          state->best_cost = cost;
+          state->stall = 0;
+          break;
+        }
+      } else if (++state->loop_steps >= state->loop_power) {
+        state->loop_mark = at;
+        state->loop_power = state->loop_power < (1 << 20) ? state->loop_power * 2 : state->loop_power;
+        state->loop_steps = 0;
       }
       // out of the plane after a climb that failed: return to the held coordinate first
       if (off_hold) {
@@ -419,7 +432,6 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
         state->side = static_cast<std::int8_t>(-state->side);
         state->heading = Opposite(state->heading);
         state->hit_point = at;
-        state->left_hit = false;
         state->counter = 0;
       }
       return FollowStep(params, state, plane, s);

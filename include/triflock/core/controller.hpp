@@ -117,7 +117,10 @@ struct ControllerState {
   std::int16_t hold_ticks = 0;  // ticks to hover after an aborted move (deterministic back-off)
   std::int16_t pre_turn = 0;    // follow: steps to go on before turning round a lost corner
   Vec3 hit_point;               // m, where the current follow began
-  bool left_hit = false;        // the follow has gone away from the hit point
+  Vec3 loop_mark;               // m, Brent cycle detection: the remembered coordinate
+  std::int32_t loop_power = 1;  //   steps until the mark moves on (doubles)
+  std::int32_t loop_steps = 0;
+  bool loop_flipped = false;    // the team leader has tried the other way round
   bool climb_failed = false;    // this maneuver found no way over the obstacle
   double best_cost = 0.0;       // lowest goal cost seen for the current goal
   std::int32_t stall = 0;       // decisions without improving best_cost
