@@ -26,8 +26,7 @@ namespace triflock::scenario {
 
 namespace {
 
-std::string Compose(const std::string& file, int line, int column, const std::string& key,
-                    const std::string& message) {
+std::string Compose(const std::string& file, int line, int column, const std::string& key, const std::string& message) {
   std::string text = file;
   if (line > 0) text += fmt::format(":{}:{}", line, column);
   text += ": ";
@@ -117,8 +116,7 @@ class Document {
     for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
       const Override& o = *it;
       if (path.size() <= o.first_new) continue;
-      if (!std::equal(o.path.begin(), o.path.begin() + static_cast<std::ptrdiff_t>(o.first_new) + 1,
-                      path.begin())) {
+      if (!std::equal(o.path.begin(), o.path.begin() + static_cast<std::ptrdiff_t>(o.first_new) + 1, path.begin())) {
         continue;
       }
       std::size_t common = 0;
@@ -254,8 +252,7 @@ class EventCheck : public YAML::EventHandler {
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { throw AliasFound{mark, false}; }
   void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
   void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
   void OnMapEnd() override {}
@@ -299,13 +296,16 @@ std::string Kind(const YAML::Node& node) {
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Map: return "a mapping";
     case YAML::NodeType::Null: return "nothing";
-    default: return node.Tag() == "!" ? fmt::format("the string \"{}\"", node.Scalar())
-                                      : fmt::format("'{}'", node.Scalar());
+    default:
+      return node.Tag() == "!" ? fmt::format("the string \"{}\"", node.Scalar()) : fmt::format("'{}'", node.Scalar());
   }
 }
 
 // --- per-value constraints (a tag a type does not use is ignored)
-template <class Tag, class T> std::string Violation(const Tag&, const T&) { return {}; }
+template <class Tag, class T>
+std::string Violation(const Tag&, const T&) {
+  return {};
+}
 std::string Violation(const fields::Positive&, double v) {
   return v > 0 ? std::string() : fmt::format("must be > 0 (got {})", v);
 }
@@ -316,12 +316,10 @@ std::string Violation(const fields::AtLeast& tag, double v) {
   return v >= tag.min ? std::string() : fmt::format("must be >= {} (got {})", tag.min, v);
 }
 std::string Violation(const fields::Open& tag, double v) {
-  return v > tag.lo && v < tag.hi ? std::string()
-                                  : fmt::format("must be > {} and < {} (got {})", tag.lo, tag.hi, v);
+  return v > tag.lo && v < tag.hi ? std::string() : fmt::format("must be > {} and < {} (got {})", tag.lo, tag.hi, v);
 }
 std::string Violation(const fields::Closed& tag, double v) {
-  return v >= tag.lo && v <= tag.hi ? std::string()
-                                    : fmt::format("must be in [{}, {}] (got {})", tag.lo, tag.hi, v);
+  return v >= tag.lo && v <= tag.hi ? std::string() : fmt::format("must be in [{}, {}] (got {})", tag.lo, tag.hi, v);
 }
 std::string Violation(const fields::IntIn& tag, std::int64_t v) {
   return v >= tag.lo && v <= tag.hi ? std::string()
@@ -382,15 +380,15 @@ class Parser {
  public:
   Parser(const Document& document, ParseState& state) : doc_(document), state_(state) {}
 
-  template <class T> void Struct(const Path& path, const YAML::Node& node, T& out);
+  template <class T>
+  void Struct(const Path& path, const YAML::Node& node, T& out);
 
   template <class T, class... Tags>
-    requires fields::HasFields<T>
-  void Read(const Path& path, const YAML::Node& node, T& out, const Tags&...) {
-    Struct(path, node, out);
-  }
+  requires fields::HasFields<T>
+  void Read(const Path& path, const YAML::Node& node, T& out, const Tags&...) { Struct(path, node, out); }
 
-  template <class... Tags> void Read(const Path& path, const YAML::Node& node, double& out, const Tags&... tags) {
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, double& out, const Tags&... tags) {
     out = Number(path, node);
     Check(path, node, out, tags...);
   }
@@ -405,7 +403,8 @@ class Parser {
     out = static_cast<std::int32_t>(value);
   }
 
-  template <class... Tags> void Read(const Path& path, const YAML::Node& node, std::uint64_t& out, const Tags&...) {
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, std::uint64_t& out, const Tags&...) {
     out = Unsigned(path, node);
   }
 
@@ -414,7 +413,8 @@ class Parser {
     out = Unsigned(path, node);
   }
 
-  template <class... Tags> void Read(const Path& path, const YAML::Node& node, bool& out, const Tags&...) {
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, bool& out, const Tags&...) {
     const std::string text = Plain(path, node, "true or false");
     if (text == "true" || text == "True" || text == "TRUE") {
       out = true;
@@ -425,7 +425,8 @@ class Parser {
     }
   }
 
-  template <class... Tags> void Read(const Path& path, const YAML::Node& node, std::string& out, const Tags&...) {
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, std::string& out, const Tags&...) {
     out = String(path, node);
   }
 
@@ -437,7 +438,8 @@ class Parser {
     }
   }
 
-  template <class... Tags> void Read(const Path& path, const YAML::Node& node, core::Side& out, const Tags&...) {
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, core::Side& out, const Tags&...) {
     const std::string text = String(path, node);
     if (text == "left") {
       out = core::Side::kLeft;
@@ -453,7 +455,8 @@ class Parser {
     Numbers(path, node, out, N == 2 ? "[x, y]" : "", tags...);
   }
 
-  template <class... Tags> void Read(const Path& path, const YAML::Node& node, Vec3& out, const Tags&... tags) {
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, Vec3& out, const Tags&... tags) {
     std::array<double, 3> xyz{};
     Numbers(path, node, xyz, "[x, y, z]", tags...);
     out = {xyz[0], xyz[1], xyz[2]};
@@ -474,9 +477,9 @@ class Parser {
   void Read(const Path& path, const YAML::Node& node, std::vector<core::FormationLink>& out, const Tags&...) {
     if (node.IsScalar()) {
       if (node.Scalar() != "lattice") {
-        doc_.FailNode(path, node,
-                      fmt::format("expected `lattice` or a list of {{leader: ID, side: left|right}}, got {}",
-                                  Kind(node)));
+        doc_.FailNode(
+            path, node,
+            fmt::format("expected `lattice` or a list of {{leader: ID, side: left|right}}, got {}", Kind(node)));
       }
       out.clear();
       state_.lattice = true;
@@ -491,7 +494,8 @@ class Parser {
     List(path, node, out, tags...);
   }
 
-  template <class... Tags> void Read(const Path& path, const YAML::Node& node, std::vector<sim::Box>&, const Tags&...) {
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, std::vector<sim::Box>&, const Tags&...) {
     Obstacles(path, node);
   }
 
@@ -517,15 +521,18 @@ class Parser {
     }
   }
 
-  template <class T, class... Tags> void Check(const Path& path, const YAML::Node& node, [[maybe_unused]] T value, const Tags&... tags) {
+  template <class T, class... Tags>
+  void Check(const Path& path, const YAML::Node& node, [[maybe_unused]] T value, const Tags&... tags) {
     (CheckOne(path, node, value, tags), ...);
   }
-  template <class T, class Tag> void CheckOne(const Path& path, const YAML::Node& node, T value, const Tag& tag) {
+  template <class T, class Tag>
+  void CheckOne(const Path& path, const YAML::Node& node, T value, const Tag& tag) {
     const std::string problem = Violation(tag, value);
     if (!problem.empty()) doc_.FailNode(path, node, problem);
   }
 
-  template <class T, class... Tags> void List(const Path& path, const YAML::Node& node, std::vector<T>& out, const Tags&...) {
+  template <class T, class... Tags>
+  void List(const Path& path, const YAML::Node& node, std::vector<T>& out, const Tags&...) {
     if (!node.IsSequence()) doc_.FailNode(path, node, fmt::format("expected a list, got {}", Kind(node)));
     if constexpr (kHas<fields::NonEmpty, Tags...>) {
       if (node.size() == 0) doc_.FailNode(path, node, "must list at least one entry");
@@ -627,7 +634,8 @@ class Reader {
   Reader(Parser& parser, const Path& path, const YAML::Node& node, const std::vector<Entry>& entries)
       : parser_(parser), path_(path), node_(node), entries_(entries) {}
 
-  template <class T, class... Tags> void operator()(std::string_view key, T& value, const Tags&... tags) {
+  template <class T, class... Tags>
+  void operator()(std::string_view key, T& value, const Tags&... tags) {
     const Entry* entry = nullptr;
     for (const Entry& candidate : entries_) {
       if (candidate.name == key) entry = &candidate;
@@ -653,7 +661,8 @@ class Reader {
   const std::vector<Entry>& entries_;
 };
 
-template <class T> void Parser::Struct(const Path& path, const YAML::Node& node, T& out) {
+template <class T>
+void Parser::Struct(const Path& path, const YAML::Node& node, T& out) {
   if (!node.IsMap()) doc_.FailNode(path, node, fmt::format("expected a mapping of keys, got {}", Kind(node)));
   fields::KeyLister lister;
   Fields(lister, out);
@@ -739,9 +748,8 @@ void Parser::Obstacles(const Path& path, const YAML::Node& node) {
       for (int axis = 0; axis < 2; ++axis) {
         const double width = forest.max[axis] - forest.min[axis];
         if (!(width >= forest.size)) {
-          doc_.FailAt(Child(at, "max"),
-                      fmt::format("the rectangle min..max must be at least size ({}) wide ({}: {})", forest.size,
-                                  "xy"[axis], width));
+          doc_.FailAt(Child(at, "max"), fmt::format("the rectangle min..max must be at least size ({}) wide ({}: {})",
+                                                    forest.size, "xy"[axis], width));
         }
       }
       parsed.shape = forest;
@@ -807,7 +815,10 @@ void ApplyOverride(Document& doc, const std::string& text) {
     const std::string so_far = Join(Path(o.path.begin(), o.path.begin() + static_cast<std::ptrdiff_t>(k) + 1));
     if (IsIndex(component)) {
       const std::size_t index = IndexOf(component);
-      if (!node.IsSequence()) fail(o.key_columns[k], key, fmt::format("{} is not a list", Join(Path(o.path.begin(), o.path.begin() + static_cast<std::ptrdiff_t>(k)))));
+      if (!node.IsSequence())
+        fail(o.key_columns[k], key,
+             fmt::format("{} is not a list",
+                         Join(Path(o.path.begin(), o.path.begin() + static_cast<std::ptrdiff_t>(k)))));
       if (index >= node.size()) {
         fail(o.key_columns[k], key, fmt::format("index {} out of range (the list has {} entries)", index, node.size()));
       }
@@ -822,7 +833,8 @@ void ApplyOverride(Document& doc, const std::string& text) {
     }
     if (!node.IsMap()) {
       fail(o.key_columns[k], key,
-           fmt::format("{} is not a mapping", Join(Path(o.path.begin(), o.path.begin() + static_cast<std::ptrdiff_t>(k)))));
+           fmt::format("{} is not a mapping",
+                       Join(Path(o.path.begin(), o.path.begin() + static_cast<std::ptrdiff_t>(k)))));
     }
     YAML::Node existing;
     bool found = false;
@@ -882,7 +894,8 @@ class PointGrid {
     for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
     ids_.resize(points.size());
     std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t id = 0; id < points.size(); ++id) ids_[fill[CellOf(points[id])]++] = static_cast<std::uint32_t>(id);
+    for (std::size_t id = 0; id < points.size(); ++id)
+      ids_[fill[CellOf(points[id])]++] = static_cast<std::uint32_t>(id);
   }
 
   // The smallest id of a point closer than `clearance` to the box, or -1.
@@ -955,7 +968,8 @@ struct Points {
 
   Path PathOf(std::size_t id) const {
     if (id < starts) return starts_given ? Item({"swarm", "starts"}, id) : Path{"swarm", "leader_start"};
-    if (id < starts + waypoints) return from_goal ? Path{"mission", "goal"} : Item({"mission", "waypoints"}, id - starts);
+    if (id < starts + waypoints)
+      return from_goal ? Path{"mission", "goal"} : Item({"mission", "waypoints"}, id - starts);
     return Child(Item({"mission", "individual"}, id - starts - waypoints), "goal");
   }
   std::string Describe(std::size_t id) const {
@@ -1020,8 +1034,8 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
     const Path formation{"swarm", "formation"};
     auto& listed = world.swarm.formation;
     if (listed.size() != static_cast<std::size_t>(count) - 1) {
-      doc.FailAt(formation, fmt::format("lists {} entries; a swarm of {} needs {} (UAVs 1..{})", listed.size(),
-                                        count, count - 1, count - 1));
+      doc.FailAt(formation, fmt::format("lists {} entries; a swarm of {} needs {} (UAVs 1..{})", listed.size(), count,
+                                        count - 1, count - 1));
     }
     links[0] = {-1, core::Side::kLeft};
     std::copy(listed.begin(), listed.end(), links.begin() + 1);
@@ -1056,9 +1070,9 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
           cycle += fmt::format(" -> {}", next);
         }
         cycle += next == at ? fmt::format(" -> {}", at) : " -> ...";
-        doc.FailAt(Child(Item(formation, static_cast<std::size_t>(at) - 1), "leader"),
-                   fmt::format("not a tree: the leaders of UAV {} go round in a cycle ({}) and never reach UAV 0",
-                               at, cycle));
+        doc.FailAt(
+            Child(Item(formation, static_cast<std::size_t>(at) - 1), "leader"),
+            fmt::format("not a tree: the leaders of UAV {} go round in a cycle ({}) and never reach UAV 0", at, cycle));
       }
       for (at = uav; walk[static_cast<std::size_t>(at)] == uav; at = links[static_cast<std::size_t>(at)].leader) {
         walk[static_cast<std::size_t>(at)] = -1;
@@ -1073,7 +1087,8 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
   }
   // starts
   if (!world.swarm.starts.empty() && world.swarm.starts.size() != static_cast<std::size_t>(count)) {
-    doc.FailAt({"swarm", "starts"}, fmt::format("lists {} positions; swarm.count is {}", world.swarm.starts.size(), count));
+    doc.FailAt({"swarm", "starts"},
+               fmt::format("lists {} positions; swarm.count is {}", world.swarm.starts.size(), count));
   }
   // individual goals
   {
@@ -1081,11 +1096,12 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
     for (std::size_t j = 0; j < world.mission.individual.size(); ++j) {
       const std::int32_t uav = world.mission.individual[j].uav;
       const Path entry = Item({"mission", "individual"}, j);
-      if (uav >= count) doc.FailAt(Child(entry, "uav"), fmt::format("UAV {} is not in the swarm (count {})", uav, count));
+      if (uav >= count)
+        doc.FailAt(Child(entry, "uav"), fmt::format("UAV {} is not in the swarm (count {})", uav, count));
       const auto [it, fresh] = seen.emplace(uav, j);
       if (!fresh) {
-        doc.FailAt(Child(entry, "uav"), fmt::format("UAV {} already has an individual goal (mission.individual[{}])",
-                                                    uav, it->second));
+        doc.FailAt(Child(entry, "uav"),
+                   fmt::format("UAV {} already has an individual goal (mission.individual[{}])", uav, it->second));
       }
     }
   }
@@ -1104,11 +1120,11 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
     const Vec3 p = points.all[id];
     for (int axis = 0; axis < 3; ++axis) {
       if (!(p[axis] - world.arena.min[axis] >= radius && world.arena.max[axis] - p[axis] >= radius)) {
-        doc.FailAt(points.PathOf(id),
-                   fmt::format("{} {} must lie inside the arena (min {}, max {}), at least uav.radius ({}) from "
-                               "its faces",
-                               points.Describe(id), Show(p), ShowList(world.arena.min), ShowList(world.arena.max),
-                               radius));
+        doc.FailAt(
+            points.PathOf(id),
+            fmt::format("{} {} must lie inside the arena (min {}, max {}), at least uav.radius ({}) from "
+                        "its faces",
+                        points.Describe(id), Show(p), ShowList(world.arena.min), ShowList(world.arena.max), radius));
       }
     }
   }
@@ -1142,10 +1158,10 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
       const std::int64_t id = grid.FirstNear(box, radius);
       if (id >= 0) {
         const auto point = static_cast<std::size_t>(id);
-        doc.FailAt(points.PathOf(point),
-                   fmt::format("{} {} lies inside obstacles[{}] ({}) or within uav.radius ({}) of it",
-                               points.Describe(point), Show(points.all[point]), parsed.index, ShapeName(parsed),
-                               radius));
+        doc.FailAt(
+            points.PathOf(point),
+            fmt::format("{} {} lies inside obstacles[{}] ({}) or within uav.radius ({}) of it", points.Describe(point),
+                        Show(points.all[point]), parsed.index, ShapeName(parsed), radius));
       }
       world.obstacles.push_back(box);
     }
@@ -1166,8 +1182,8 @@ sim::WorldDef LoadScenarioText(std::string_view text, std::string_view file_name
     throw ScenarioError(doc.file, 1, 1, "", "empty scenario: it needs at least format, arena, swarm and mission");
   }
   if (!doc.root.IsMap()) {
-    doc.FailNode({}, doc.root, fmt::format("a scenario is a mapping of keys (format: triflock/1, ...), not {}",
-                                           Kind(doc.root)));
+    doc.FailNode({}, doc.root,
+                 fmt::format("a scenario is a mapping of keys (format: triflock/1, ...), not {}", Kind(doc.root)));
   }
   for (const std::string& text_override : options.overrides) ApplyOverride(doc, text_override);
 

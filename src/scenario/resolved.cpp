@@ -15,8 +15,10 @@ using core::Vec3;
 using fields::Fields;
 using fields::kHas;
 
-template <class T> struct IsVector : std::false_type {};
-template <class T> struct IsVector<std::vector<T>> : std::true_type {};
+template <class T>
+struct IsVector : std::false_type {};
+template <class T>
+struct IsVector<std::vector<T>> : std::true_type {};
 
 // Writes one field list as YAML: sections as block mappings, values and list
 // entries in flow style. Every double is printed shortest-round-trip by fmt.
@@ -24,7 +26,8 @@ class Writer {
  public:
   explicit Writer(std::string& out) : out_(out) {}
 
-  template <class T, class... Tags> void operator()(std::string_view key, T& value, const Tags&...) {
+  template <class T, class... Tags>
+  void operator()(std::string_view key, T& value, const Tags&...) {
     if constexpr (kHas<fields::SingleWaypoint, Tags...>) {
       return;  // input only; the list it fills is written under its own key
     } else {
@@ -93,7 +96,8 @@ class Writer {
     }
     out_ += '"';
   }
-  template <class T> void Inline(std::vector<T>& items) {
+  template <class T>
+  void Inline(std::vector<T>& items) {
     out_ += '[';
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (i > 0) out_ += ", ";
@@ -102,7 +106,7 @@ class Writer {
     out_ += ']';
   }
   template <class T>
-    requires fields::HasFields<T>
+  requires fields::HasFields<T>
   void Inline(T& value) {
     const bool was_flow = flow_;
     const bool was_first = first_;

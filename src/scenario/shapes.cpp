@@ -31,8 +31,7 @@ std::array<sim::Box, 5> TableBoxes(const TableShape& table, double floor_z) {
     const bool high_y = (corner & 2) != 0;
     const double lx = high_x ? x1 - table.leg : x0;
     const double ly = high_y ? y1 - table.leg : y0;
-    boxes[1 + corner] = {{lx, ly, floor_z},
-                         {high_x ? x1 : x0 + table.leg, high_y ? y1 : y0 + table.leg, underside}};
+    boxes[1 + corner] = {{lx, ly, floor_z}, {high_x ? x1 : x0 + table.leg, high_y ? y1 : y0 + table.leg, underside}};
   }
   return boxes;
 }
@@ -43,9 +42,7 @@ sim::Box PillarBox(const PillarShape& pillar, double floor_z) {
           {pillar.at[0] + half, pillar.at[1] + half, floor_z + pillar.height}};
 }
 
-double UnitFromBits(std::uint64_t bits) {
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;
-}
+double UnitFromBits(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 std::vector<sim::Box> ForestCandidates(const ForestShape& forest, std::uint64_t seed, double floor_z) {
   std::mt19937_64 generator(seed);
@@ -57,8 +54,7 @@ std::vector<sim::Box> ForestCandidates(const ForestShape& forest, std::uint64_t 
     const double ux = UnitFromBits(generator());
     const double uy = UnitFromBits(generator());
     PillarShape pillar;
-    pillar.at = {forest.min[0] + forest.size / 2 + ux * free_x,
-                 forest.min[1] + forest.size / 2 + uy * free_y};
+    pillar.at = {forest.min[0] + forest.size / 2 + ux * free_x, forest.min[1] + forest.size / 2 + uy * free_y};
     pillar.size = forest.size;
     pillar.height = forest.height;
     pillars.push_back(PillarBox(pillar, floor_z));

@@ -61,7 +61,8 @@ TEST_P(InvalidScenario, IsRejectedAtTheExpectedPlace) {
     EXPECT_EQ(error.key, expect.key) << error.what();
     EXPECT_FALSE(error.message.empty());
     // what() is FILE:LINE:COLUMN: [KEY: ]MESSAGE
-    const std::string where = file.string() + ":" + std::to_string(expect.line) + ":" + std::to_string(expect.column) + ": ";
+    const std::string where =
+        file.string() + ":" + std::to_string(expect.line) + ":" + std::to_string(expect.column) + ": ";
     EXPECT_EQ(std::string(error.what()), where + (expect.key.empty() ? "" : expect.key + ": ") + error.message);
   }
 }

@@ -171,8 +171,7 @@ TEST(ScenarioLoad, QuotedNamesAndNumbersWithSigns) {
 }
 
 TEST(ScenarioLoad, SeedAcceptsTheFullUnsignedRange) {
-  const sim::WorldDef world =
-      LoadScenarioText(std::string(kMinimal) + "seed: 18446744073709551615\n", "s.yaml");
+  const sim::WorldDef world = LoadScenarioText(std::string(kMinimal) + "seed: 18446744073709551615\n", "s.yaml");
   EXPECT_EQ(world.seed, 18446744073709551615ull);
 }
 

@@ -115,9 +115,9 @@ TEST(ScenarioResolved, RoundTripsDefaultsAndTheLattice) {
   EXPECT_NE(yaml.find("name: \"defaults\""), std::string::npos);
   EXPECT_NE(yaml.find("dt: 0.02\n"), std::string::npos);
   EXPECT_NE(yaml.find("    - {leader: 0, side: left}\n"), std::string::npos);
-  EXPECT_EQ(yaml.find("starts:"), std::string::npos);    // starts only when given
+  EXPECT_EQ(yaml.find("starts:"), std::string::npos);  // starts only when given
   EXPECT_EQ(yaml.find("obstacles:"), std::string::npos);
-  EXPECT_EQ(yaml.find("goal:"), std::string::npos);      // the goal is written as the waypoint list
+  EXPECT_EQ(yaml.find("goal:"), std::string::npos);  // the goal is written as the waypoint list
 }
 
 TEST(ScenarioResolved, OverridesAndSeedAreResolved) {
@@ -167,7 +167,8 @@ TEST(ScenarioResolved, ShippedScenariosRoundTrip) {
 struct KeyCollector {
   std::string prefix;
   std::vector<std::string>* keys;
-  template <class T, class... Tags> void operator()(std::string_view key, T& value, const Tags&...) {
+  template <class T, class... Tags>
+  void operator()(std::string_view key, T& value, const Tags&...) {
     const std::string path = prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
     keys->push_back(path);
     if constexpr (fields::HasFields<T>) {

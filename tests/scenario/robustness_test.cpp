@@ -35,9 +35,10 @@ constexpr const char* kBase =
     "  - forest: {count: 20, min: [2, -3], max: [10, 3], size: 0.2, height: 3}\n";
 
 TEST(ScenarioRobustness, MutatedScenariosFailCleanly) {
-  const char* tokens[] = {"[", "]", "{", "}", ":", ",", "- ", " ", "\n", "*a", "&a ", "1e9", "-1", ".nan", "0",
-                          "x", "'", "\"", "#", "  ", "lattice", "left", "[1, 2, 3]", "{a: 1}", "~", "!!str ",
-                          "---\n", "? ", "|\n", "100000000000", "\t", "\xc3"};
+  const char* tokens[] = {"[",       "]",    "{",         "}",      ":", ",",      "- ",    " ",  "\n",  "*a",
+                          "&a ",     "1e9",  "-1",        ".nan",   "0", "x",      "'",     "\"", "#",   "  ",
+                          "lattice", "left", "[1, 2, 3]", "{a: 1}", "~", "!!str ", "---\n", "? ", "|\n", "100000000000",
+                          "\t",      "\xc3"};
   std::mt19937_64 random(20240601);
   int loaded = 0;
   for (int iteration = 0; iteration < 3000; ++iteration) {

@@ -1,12 +1,13 @@
 // Obstacle shapes expand to the boxes docs/scenario-format.md describes;
 // forests are seeded, reproducible, and step aside from starts and goals.
+#include "triflock/scenario/shapes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <string>
 
 #include "triflock/scenario/scenario.hpp"
-#include "triflock/scenario/shapes.hpp"
 
 namespace triflock::scenario {
 namespace {
@@ -30,17 +31,18 @@ void ExpectBox(const sim::Box& box, sim::Vec3 min, sim::Vec3 max) {
 }
 
 TEST(ScenarioShapes, BoxIsTakenAsWritten) {
-  const sim::WorldDef world = LoadScenarioText(WithObstacles("  - box: {min: [4, -1, 0.5], max: [5, 1, 2]}\n"), "b.yaml");
+  const sim::WorldDef world =
+      LoadScenarioText(WithObstacles("  - box: {min: [4, -1, 0.5], max: [5, 1, 2]}\n"), "b.yaml");
   ASSERT_EQ(world.obstacles.size(), 1u);
   EXPECT_EQ(world.obstacles[0].min, (sim::Vec3{4, -1, 0.5}));
   EXPECT_EQ(world.obstacles[0].max, (sim::Vec3{5, 1, 2}));
 }
 
 TEST(ScenarioShapes, WallIsCentredOnItsSegment) {
-  const sim::WorldDef world = LoadScenarioText(
-      WithObstacles("  - wall: {from: [6, 3], to: [6, -3], height: 2, thickness: 0.1}\n"
-                    "  - wall: {from: [8, 2], to: [10, 2], height: 1}\n"),
-      "w.yaml");
+  const sim::WorldDef world =
+      LoadScenarioText(WithObstacles("  - wall: {from: [6, 3], to: [6, -3], height: 2, thickness: 0.1}\n"
+                                     "  - wall: {from: [8, 2], to: [10, 2], height: 1}\n"),
+                       "w.yaml");
   ASSERT_EQ(world.obstacles.size(), 2u);
   ExpectBox(world.obstacles[0], {5.95, -3, 0.5}, {6.05, 3, 2.5});  // along y, from the floor at 0.5
   ExpectBox(world.obstacles[1], {8, 1.95, 0.5}, {10, 2.05, 1.5});  // along x, default thickness 0.1
@@ -48,14 +50,13 @@ TEST(ScenarioShapes, WallIsCentredOnItsSegment) {
 
 TEST(ScenarioShapes, TableIsATopAndFourCornerLegs) {
   const sim::WorldDef world = LoadScenarioText(
-      WithObstacles("  - table: {center: [12, 0], size: [1.2, 0.8], height: 0.75, top: 0.05, leg: 0.05}\n"),
-      "t.yaml");
+      WithObstacles("  - table: {center: [12, 0], size: [1.2, 0.8], height: 0.75, top: 0.05, leg: 0.05}\n"), "t.yaml");
   ASSERT_EQ(world.obstacles.size(), 5u);
-  ExpectBox(world.obstacles[0], {11.4, -0.4, 1.2}, {12.6, 0.4, 1.25});     // top face at floor + height
-  ExpectBox(world.obstacles[1], {11.4, -0.4, 0.5}, {11.45, -0.35, 1.2});   // (-x, -y)
-  ExpectBox(world.obstacles[2], {12.55, -0.4, 0.5}, {12.6, -0.35, 1.2});   // (+x, -y)
-  ExpectBox(world.obstacles[3], {11.4, 0.35, 0.5}, {11.45, 0.4, 1.2});     // (-x, +y)
-  ExpectBox(world.obstacles[4], {12.55, 0.35, 0.5}, {12.6, 0.4, 1.2});     // (+x, +y)
+  ExpectBox(world.obstacles[0], {11.4, -0.4, 1.2}, {12.6, 0.4, 1.25});    // top face at floor + height
+  ExpectBox(world.obstacles[1], {11.4, -0.4, 0.5}, {11.45, -0.35, 1.2});  // (-x, -y)
+  ExpectBox(world.obstacles[2], {12.55, -0.4, 0.5}, {12.6, -0.35, 1.2});  // (+x, -y)
+  ExpectBox(world.obstacles[3], {11.4, 0.35, 0.5}, {11.45, 0.4, 1.2});    // (-x, +y)
+  ExpectBox(world.obstacles[4], {12.55, 0.35, 0.5}, {12.6, 0.4, 1.2});    // (+x, +y)
 }
 
 TEST(ScenarioShapes, PillarIsASquareColumnFromTheFloor) {
@@ -115,8 +116,9 @@ TEST(ScenarioShapes, ForestIsDeterministicAndDependsOnItsSeed) {
 }
 
 TEST(ScenarioShapes, ForestWithoutSeedDerivesItFromTheScenarioSeed) {
-  const std::string forest = "  - box: {min: [0, 4, 0.5], max: [1, 4.5, 1]}\n"
-                             "  - forest: {count: 10, min: [2, -3], max: [10, 3], size: 0.2, height: 3}\n";
+  const std::string forest =
+      "  - box: {min: [0, 4, 0.5], max: [1, 4.5, 1]}\n"
+      "  - forest: {count: 10, min: [2, -3], max: [10, 3], size: 0.2, height: 3}\n";
   LoadOptions options;
   options.seed = 7;
   const sim::WorldDef world = LoadScenarioText(WithObstacles(forest), "f.yaml", options);

@@ -46,8 +46,7 @@ struct LoadOptions {
 sim::WorldDef LoadScenarioFile(const std::filesystem::path& path, const LoadOptions& options = {});
 // The same from text; `file_name` names the source in errors and gives the
 // default `name` (its stem).
-sim::WorldDef LoadScenarioText(std::string_view text, std::string_view file_name,
-                               const LoadOptions& options = {});
+sim::WorldDef LoadScenarioText(std::string_view text, std::string_view file_name, const LoadOptions& options = {});
 
 // Every value used, as a format-1 scenario that loads back to an identical
 // WorldDef: doubles printed shortest-round-trip, obstacles as `box:` entries,

@@ -29,17 +29,17 @@ struct WallShape {
 // footprint's corners from the floor to the slab's underside.
 struct TableShape {
   Vec2 center{};
-  Vec2 size{};             // m, footprint [sx, sy]
-  double height = 0;       // m, floor to the top face
-  double top = 0.05;       // m, slab thickness
-  double leg = 0.05;       // m, side of each square leg
+  Vec2 size{};        // m, footprint [sx, sy]
+  double height = 0;  // m, floor to the top face
+  double top = 0.05;  // m, slab thickness
+  double leg = 0.05;  // m, side of each square leg
 };
 
 // A square column of side `size` centred at `at`, from the floor up.
 struct PillarShape {
   Vec2 at{};
-  double size = 0;         // m
-  double height = 0;       // m
+  double size = 0;    // m
+  double height = 0;  // m
 };
 
 // `count` pillars whose footprints lie in the rectangle min..max, at
@@ -48,8 +48,8 @@ struct ForestShape {
   std::int32_t count = 0;
   Vec2 min{};
   Vec2 max{};
-  double size = 0;         // m, pillar side
-  double height = 0;       // m
+  double size = 0;                    // m, pillar side
+  double height = 0;                  // m
   std::optional<std::uint64_t> seed;  // absent: DefaultForestSeed
 };
 
