@@ -278,7 +278,14 @@ Decision FollowStep(const ControllerParams& params, ControllerState* state, cons
     return Hover(mode);
   }
   if (s.active[static_cast<int>(wall)]) {
-    state->pre_turn = corner;  // the obstacle is beside us: go along it
+    // the obstacle is beside us: go along it. Side-stepping what blocked the
+    // way to the goal, a leader goes on another half spacing past its edge so
+    // its followers' paths clear it too (Fig. 3).
+    const bool leads = (IsTeamLeader(params) || params.relays) && !state->dissolved;
+    const bool side_step = wall == state->blocked;
+    state->pre_turn = leads && side_step
+                          ? static_cast<std::int16_t>(corner + StepsFor(0.5 * params.spacing_m, params.step_m))
+                          : corner;
     return Move(h, mode);
   }
   // the obstacle is no longer beside us: go on past its corner, then turn round it

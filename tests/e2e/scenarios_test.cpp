@@ -1,0 +1,288 @@
+// End to end: the triflock command line flies every shipped scenario and the
+// run folder holds what SPEC section 6 promises.
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string stderr_text;
+};
+
+fs::path Scenario(const std::string& name) { return fs::path(TRIFLOCK_SOURCE_DIR) / "scenarios" / (name + ".yaml"); }
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("triflock-e2e-" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  return dir;
+}
+
+Result RunCli(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / ("triflock-e2e-stderr-" + std::to_string(::getpid()));
+  const std::string cmd = std::string(TRIFLOCK_BINARY) + " " + args + " 2>" + err.string() + " >/dev/null";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.stderr_text = ss.str();
+  return r;
+}
+
+nlohmann::json ReadJson(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Row {
+  double t, x, y, z;
+  int id, leader;
+  std::string mode;
+};
+
+std::vector<Row> ReadTrajectory(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t,id,x,y,z,mode,leader");
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string f[7];
+    for (auto& s : f) std::getline(ss, s, ',');
+    rows.push_back({std::stod(f[0]), std::stod(f[2]), std::stod(f[3]), std::stod(f[4]), std::stoi(f[1]), std::stoi(f[6]), f[5]});
+  }
+  return rows;
+}
+
+// Flies a shipped scenario once per test binary run and caches the folder.
+const fs::path& Flown(const std::string& name) {
+  static std::map<std::string, fs::path> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  const fs::path dir = FreshDir(name);
+  const Result r = RunCli("run " + Scenario(name).string() + " -o " + dir.string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << name << ": " << r.stderr_text;
+  return cache.emplace(name, dir).first->second;
+}
+
+void ExpectAccomplished(const std::string& name, int uavs) {
+  const fs::path& dir = Flown(name);
+  for (const char* f : {"metrics.json", "trajectory.csv", "events.jsonl", "scenario.resolved.yaml", "report.html"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << name << " lacks " << f;
+  }
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_TRUE(m["success"].get<bool>()) << name;
+  EXPECT_EQ(m["uav_count"].get<int>(), uavs);
+  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0) << name;
+  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0) << name;
+  EXPECT_FALSE(m["time_to_goal_s"].is_null()) << name;
+  EXPECT_FALSE(m["completion_time_s"].is_null()) << name;
+  EXPECT_GT(m["min_separation_m"].get<double>(), 0.2) << name;  // more than two radii
+  EXPECT_GE(m["min_clearance_m"].get<double>(), 0.1) << name;   // more than one radius
+  EXPECT_GT(m["messages"]["sent"].get<int>(), 0) << name;
+  EXPECT_EQ(m["messages"]["bytes"].get<int>(), m["messages"]["sent"].get<int>() * 21) << name;
+  for (const char* key : {"steps", "sim_time_s", "path_length_m", "formation_error_m", "follower_wait_s", "wall_time_s"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
+  }
+}
+
+std::set<std::string> ModesOf(const std::vector<Row>& rows, int id) {
+  std::set<std::string> modes;
+  for (const Row& r : rows) {
+    if (r.id == id) modes.insert(r.mode);
+  }
+  return modes;
+}
+
+TEST(Scenarios, PaperFiveUavs) {
+  ExpectAccomplished("paper-five-uavs", 5);
+  const auto rows = ReadTrajectory(Flown("paper-five-uavs") / "trajectory.csv");
+  // the leader ends at its individual goal underneath the table (12, 0, 0.3)
+  const Row* last0 = nullptr;
+  for (const Row& r : rows) {
+    if (r.id == 0) last0 = &r;
+  }
+  ASSERT_NE(last0, nullptr);
+  EXPECT_NEAR(last0->x, 12.0, 0.1);
+  EXPECT_NEAR(last0->y, 0.0, 0.1);
+  EXPECT_NEAR(last0->z, 0.3, 0.1);
+  EXPECT_LT(last0->z, 0.7);  // below the table top
+  // five UAVs in two triangles sharing a vertex: 0 leads 1, 2; 1 leads 3, 4
+  std::map<int, int> leader;
+  for (const Row& r : rows) {
+    if (r.t == 0.0) leader[r.id] = r.leader;
+  }
+  EXPECT_EQ(leader[0], -1);
+  EXPECT_EQ(leader[1], 0);
+  EXPECT_EQ(leader[2], 0);
+  EXPECT_EQ(leader[3], 1);
+  EXPECT_EQ(leader[4], 1);
+  // followers waited while the leader avoided, then boosted (Fig. 4)
+  const auto m = ReadJson(Flown("paper-five-uavs") / "metrics.json");
+  EXPECT_GT(m["follower_wait_s"]["max"].get<double>(), 1.0);
+  EXPECT_TRUE(ModesOf(rows, 3).count("boost"));
+  EXPECT_TRUE(ModesOf(rows, 0).count("avoid_easy"));
+}
+
+TEST(Scenarios, FreeSpaceShortestPathAndTriangles) {
+  ExpectAccomplished("free-space", 5);
+  const auto rows = ReadTrajectory(Flown("free-space") / "trajectory.csv");
+  // leader path within 2% of the shortest six-direction (Manhattan) path
+  double path = 0;
+  const Row* prev = nullptr;
+  std::map<int, const Row*> last;
+  for (const Row& r : rows) {
+    if (r.id == 0) {
+      if (prev) path += std::abs(r.x - prev->x) + std::abs(r.y - prev->y) + std::abs(r.z - prev->z);
+      prev = &r;
+    }
+    last[r.id] = &r;
+  }
+  const double manhattan = 10.0 + 1.5 + 0.4;  // (0, 0, 1.2) -> (10, 1.5, 1.6)
+  EXPECT_LE(path, manhattan * 1.02);
+  EXPECT_GE(path, manhattan - 0.2);  // within accuracy of the goal on each axis
+  // followers end on their slots: every triangle side within 5% of the spacing
+  auto dist = [&](int a, int b) {
+    const Row* p = last[a];
+    const Row* q = last[b];
+    return std::sqrt((p->x - q->x) * (p->x - q->x) + (p->y - q->y) * (p->y - q->y) + (p->z - q->z) * (p->z - q->z));
+  };
+  for (auto [a, b] : std::vector<std::pair<int, int>>{{0, 1}, {0, 2}, {1, 2}, {1, 3}, {1, 4}, {3, 4}}) {
+    EXPECT_NEAR(dist(a, b), 1.0, 0.05) << a << "-" << b;
+  }
+}
+
+TEST(Scenarios, WallEasySideStepsHalfTheSpacing) {
+  ExpectAccomplished("wall-easy", 5);
+  const auto rows = ReadTrajectory(Flown("wall-easy") / "trajectory.csv");
+  EXPECT_TRUE(ModesOf(rows, 0).count("avoid_easy"));
+  double max_side = 0;
+  for (const Row& r : rows) {
+    if (r.id == 0) max_side = std::max(max_side, std::abs(r.y));
+  }
+  EXPECT_GE(max_side, 1.5 + 0.5);  // round the wall's end, at least half the spacing out
+}
+
+TEST(Scenarios, PartitionMediumPassesOver) {
+  ExpectAccomplished("partition-medium", 5);
+  const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");
+  EXPECT_TRUE(ModesOf(rows, 0).count("avoid_medium"));
+  double max_z = 0;
+  for (const Row& r : rows) {
+    if (r.id == 0) max_z = std::max(max_z, r.z);
+  }
+  EXPECT_GT(max_z, 1.8);  // above the partition's top
+}
+
+TEST(Scenarios, BoxHardBacksOut) {
+  ExpectAccomplished("box-hard", 5);
+  const auto rows = ReadTrajectory(Flown("box-hard") / "trajectory.csv");
+  EXPECT_TRUE(ModesOf(rows, 0).count("avoid_hard"));
+}
+
+TEST(Scenarios, NarrowPassageLayersAndFlowRate) {
+  ExpectAccomplished("narrow-passage", 5);
+  const auto rows = ReadTrajectory(Flown("narrow-passage") / "trajectory.csv");
+  bool layered = false;
+  for (const Row& r : rows) layered = layered || r.mode == "layered";
+  EXPECT_TRUE(layered);
+  const auto m = ReadJson(Flown("narrow-passage") / "metrics.json");
+  EXPECT_GE(m["passage"]["uavs"].get<int>(), 2);
+  EXPECT_GT(m["passage"]["flow_uavs_per_s"].get<double>(), 0.0);
+}
+
+TEST(Scenarios, Forest15) { ExpectAccomplished("forest-15", 15); }
+
+TEST(Scenarios, Lattice63) { ExpectAccomplished("lattice-63", 63); }
+
+TEST(Determinism, SameScenarioSameBytes) {
+  const fs::path a = FreshDir("det-a");
+  const fs::path b = FreshDir("det-b");
+  ASSERT_EQ(RunCli("run " + Scenario("forest-15").string() + " -o " + a.string() + " -q").exit_code, 0);
+  ASSERT_EQ(RunCli("run " + Scenario("forest-15").string() + " -o " + b.string() + " -q --threads 2").exit_code, 0);
+  for (const char* f : {"trajectory.csv", "events.jsonl", "timeseries.csv", "scenario.resolved.yaml"}) {
+    EXPECT_EQ(ReadText(a / f), ReadText(b / f)) << f;
+  }
+  auto ma = ReadJson(a / "metrics.json");
+  auto mb = ReadJson(b / "metrics.json");
+  ma.erase("wall_time_s");
+  mb.erase("wall_time_s");
+  EXPECT_EQ(ma, mb);
+}
+
+TEST(Determinism, ResolvedScenarioReproducesTheRun) {
+  const fs::path& first = Flown("paper-five-uavs");
+  const fs::path again = FreshDir("resolved-again");
+  ASSERT_EQ(RunCli("run " + (first / "scenario.resolved.yaml").string() + " -o " + again.string() + " -q").exit_code, 0);
+  EXPECT_EQ(ReadText(first / "trajectory.csv"), ReadText(again / "trajectory.csv"));
+}
+
+TEST(Cli, MissionFailedExitsOne) {
+  const fs::path dir = FreshDir("too-short");
+  const Result r = RunCli("run " + Scenario("wall-easy").string() + " -o " + dir.string() + " -q --set sim.max_time=5");
+  EXPECT_EQ(r.exit_code, 1);
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_FALSE(m["success"].get<bool>());
+  EXPECT_TRUE(m["time_to_goal_s"].is_null());
+}
+
+TEST(Cli, BadScenarioExitsTwoWithLocationAndWritesNothing) {
+  const fs::path dir = FreshDir("bad");
+  const fs::path bad = fs::temp_directory_path() / ("triflock-e2e-bad-" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ofstream out(bad);
+    out << "format: triflock/1\narena: { min: [0, 0, 0], max: [10, 4, 3] }\nswarm:\n  count: 5\n  spacing: 0.4\n"
+           "mission: { goal: [8, 2, 1.2] }\n";
+  }
+  const Result r = RunCli("run " + bad.string() + " -o " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find(bad.filename().string() + ":5:"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("swarm.spacing"), std::string::npos) << r.stderr_text;
+  EXPECT_FALSE(fs::exists(dir / "metrics.json"));
+  const Result v = RunCli("validate " + bad.string());
+  EXPECT_EQ(v.exit_code, 2);
+  EXPECT_EQ(RunCli("validate " + Scenario("paper-five-uavs").string()).exit_code, 0);
+  EXPECT_EQ(RunCli("run").exit_code, 2);            // usage
+  EXPECT_EQ(RunCli("frobnicate x").exit_code, 2);  // usage
+}
+
+TEST(Cli, SeedAndSetOverridesAreApplied) {
+  const fs::path dir = FreshDir("overrides");
+  ASSERT_EQ(RunCli("run " + Scenario("free-space").string() + " -o " + dir.string() +
+                   " -q --seed 42 --set swarm.count=3 --set name=renamed")
+                .exit_code,
+            0);
+  const std::string resolved = ReadText(dir / "scenario.resolved.yaml");
+  EXPECT_NE(resolved.find("seed: 42"), std::string::npos);
+  EXPECT_NE(resolved.find("count: 3"), std::string::npos);
+  EXPECT_NE(resolved.find("renamed"), std::string::npos);
+  EXPECT_EQ(ReadJson(dir / "metrics.json")["uav_count"].get<int>(), 3);
+}
+
+}  // namespace

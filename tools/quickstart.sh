@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Fresh Debian 12 machine -> triflock built and the paper's five-UAV flight
+# flown into runs/paper-five-uavs (open runs/paper-five-uavs/report.html).
+# Installs the Debian packages (as root, or through sudo), builds the browser
+# report viewer with npm, builds triflock with CMake and runs the scenario.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(cmake ninja-build g++ pkg-config libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+          libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox chromium valgrind)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+command -v npm >/dev/null 2>&1 || missing+=(nodejs npm)
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y "${missing[@]}"
+fi
+
+tools/build-viewer.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build
+status=0
+./build/triflock run scenarios/paper-five-uavs.yaml -o runs/paper-five-uavs || status=$?
+echo "report: runs/paper-five-uavs/report.html"
+exit $status
