@@ -102,6 +102,7 @@ async function openReport(context, report) {
   });
   const started = Date.now();
   await page.goto(url, { waitUntil: 'load' });
+  seen.gotoSeconds = (Date.now() - started) / 1000;
   await page.waitForFunction(
     () => window.__triflock !== undefined || document.getElementById('fatal')?.hidden === false,
     null,
@@ -274,7 +275,9 @@ async function largeRun() {
   });
   await check('it opens with every UAV drawn and no errors', async () => {
     const { page, seen } = await openReport(browser, run.report);
-    console.log(`# opened and drew its first frame in ${seen.openSeconds.toFixed(1)} s (load script ${(await page.evaluate(() => window.__triflock.loadMs)).toFixed(0)} ms)`);
+    const marks = await page.evaluate(() => Object.fromEntries(
+      performance.getEntriesByType('mark').map((m) => [m.name.replace('triflock:', ''), Math.round(m.startTime)])));
+    console.log(`# opened in ${seen.openSeconds.toFixed(1)} s here (goto ${seen.gotoSeconds.toFixed(1)} s); page times in ms since navigation: ${JSON.stringify(marks)}`);
     assert.equal(await page.evaluate(() => window.__triflock.drawnUavCount()), run.metrics.uav_count);
     const box = await page.locator('#scrubber').boundingBox();
     await page.mouse.click(box.x + box.width * 0.5, box.y + box.height / 2);

@@ -32,10 +32,27 @@ function flatten(object, prefix = '', out = []) {
   return out;
 }
 
+// SPEC section 6's order; keys it does not name follow, wall time last
+const METRIC_ORDER = [
+  'success', 'uav_count', 'steps', 'sim_time_s', 'time_to_goal_s', 'completion_time_s', 'collisions',
+  'min_separation_m', 'min_clearance_m', 'path_length_m', 'formation_error_m', 'messages', 'follower_wait_s',
+];
+
+function orderedMetrics(metrics) {
+  const rank = (key) => {
+    if (key === 'wall_time_s') return METRIC_ORDER.length + 1;
+    const i = METRIC_ORDER.indexOf(key);
+    return i < 0 ? METRIC_ORDER.length : i;
+  };
+  const keys = Object.keys(metrics);
+  keys.sort((a, b) => rank(a) - rank(b) || keys.indexOf(a) - keys.indexOf(b));
+  return Object.fromEntries(keys.map((k) => [k, metrics[k]]));
+}
+
 export function renderMetrics(table, metrics) {
   const body = table.tBodies[0];
   body.replaceChildren();
-  for (const [key, value] of flatten(metrics)) {
+  for (const [key, value] of flatten(orderedMetrics(metrics))) {
     const row = el('tr');
     row.append(el('th', '', key), el('td', '', formatValue(value)));
     if (key === 'success') row.className = value ? 'ok' : 'bad';

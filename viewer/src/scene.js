@@ -96,7 +96,8 @@ export class Replay {
 
     this.renderer = null;
     try {
-      this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+      // multisampling costs most where it matters least: thousands of small spheres
+      this.renderer = new WebGLRenderer({ antialias: run.uavCount <= 200, powerPreference: 'high-performance' });
     } catch (error) {
       this.webglError = error?.message ?? String(error);
     }
@@ -200,8 +201,9 @@ export class Replay {
   buildUavs() {
     const { uavCount, role, roleNames, uavRadius, modeNames } = this.run;
     this.displayScale = 1;
+    const coarse = uavCount > 200; // fewer triangles per UAV for big swarms
     this.bodies = new InstancedMesh(
-      new SphereGeometry(1, 16, 10),
+      coarse ? new SphereGeometry(1, 8, 6) : new SphereGeometry(1, 16, 10),
       new MeshStandardMaterial({ roughness: 0.45, metalness: 0.1 }),
       Math.max(1, uavCount),
     );
@@ -216,7 +218,7 @@ export class Replay {
     // a ring around each UAV in the colour of its mode
     this.modePalette = modeNames.map((name, i) => new Color(modeColor(name, i)));
     this.rings = new InstancedMesh(
-      new TorusGeometry(1.75, 0.32, 6, 20),
+      coarse ? new TorusGeometry(1.75, 0.32, 3, 12) : new TorusGeometry(1.75, 0.32, 6, 20),
       new MeshBasicMaterial({ color: '#ffffff' }),
       Math.max(1, uavCount),
     );
@@ -228,8 +230,8 @@ export class Replay {
     this.scene.add(this.rings);
 
     this.highlight = new Mesh(
-      new SphereGeometry(1, 16, 10),
-      new MeshBasicMaterial({ color: '#ffffff', wireframe: true, transparent: true, opacity: 0.8 }),
+      new SphereGeometry(1, 10, 6),
+      new MeshBasicMaterial({ color: '#ffffff', wireframe: true, transparent: true, opacity: 0.45 }),
     );
     this.highlight.visible = false;
     this.scene.add(this.highlight);
@@ -286,10 +288,11 @@ export class Replay {
         color[dst * 3 + 2] = c.b;
       }
     }
+    // segments ordered by frame, so the trail window [now - length, now] is one draw range
     const index = new Uint32Array(Math.max(0, n * (f - 1) * 2));
     let w = 0;
-    for (let i = 0; i < n; ++i) {
-      for (let k = 0; k + 1 < f; ++k) {
+    for (let k = 0; k + 1 < f; ++k) {
+      for (let i = 0; i < n; ++i) {
         index[w++] = i * f + k;
         index[w++] = i * f + k + 1;
       }
@@ -390,6 +393,7 @@ export class Replay {
     lp.needsUpdate = true;
 
     this.trailUniforms.uFrame.value = this.frame;
+    this.updateTrailRange();
     this.updateSelection(previousTarget);
     this.needsRender = true;
   }
@@ -404,7 +408,7 @@ export class Replay {
     const p = this.position(id);
     this.highlight.visible = true;
     this.highlight.position.copy(p);
-    this.highlight.scale.setScalar(this.radius * this.displayScale * 2.6);
+    this.highlight.scale.setScalar(this.radius * this.displayScale * 2.4);
     this.cones.visible = this.showCones;
     this.cones.position.copy(p);
     const bits = this.run.sensors[this.frame * this.run.uavCount + id];
@@ -442,11 +446,19 @@ export class Replay {
     this.needsRender = true;
   }
 
+  updateTrailRange() {
+    const n = this.run.uavCount;
+    const length = Math.min(this.trailUniforms.uTrail.value, this.run.frameCount);
+    const first = Math.max(0, Math.floor(this.frame - length));
+    this.trails.geometry.setDrawRange(first * n * 2, Math.max(0, this.frame - first) * n * 2);
+  }
+
   setTrailsVisible(on) { this.trails.visible = on; this.needsRender = true; }
   setTrailSeconds(seconds) {
     const { t, frameCount } = this.run;
     const span = frameCount > 1 ? (t[frameCount - 1] - t[0]) / (frameCount - 1) : 1;
     this.trailUniforms.uTrail.value = Number.isFinite(seconds) ? Math.max(1, seconds / (span || 1)) : 1e9;
+    this.updateTrailRange();
     this.needsRender = true;
   }
   setLinksVisible(on) { this.links.visible = on; this.needsRender = true; }
