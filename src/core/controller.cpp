@@ -396,11 +396,13 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       }
       // a closed loop without getting closer (Brent's cycle detection, O(1)
       // memory): the obstacle has been circled, or it moves with us (another
-      // UAV). The team leader tries the other way round once; after that, or
-      // for a follower, plain cost descent takes over again from here.
+      // UAV). With a fixed goal (the team leader, or anyone after the
+      // dissolve) the UAV tries the other way round once; after that, or for a
+      // follower whose slot moves, plain cost descent takes over from here.
       if (Abs(at.x - state->loop_mark.x) < kEps && Abs(at.y - state->loop_mark.y) < kEps &&
           Abs(at.z - state->loop_mark.z) < kEps) {
-        if (IsTeamLeader(params) && !state->loop_flipped) {
+        const bool static_goal = IsTeamLeader(params) || state->dissolved;
+        if (static_goal && !state->loop_flipped) {
           state->side = static_cast<std::int8_t>(-state->side);
           state->heading = Opposite(state->heading);
           state->loop_flipped = true;
@@ -694,29 +696,42 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
   if (at_target && state->hold_ticks > 0) {
     --state->hold_ticks;  // backing off after an aborted move
   } else if (at_target) {
+    state->returning = false;
     ControllerOutput decided = out;
     Decide(params, state, input, s, goal_changed, &decided);
     if (decided.send || !out.send) out = decided;
   } else {
-    // safety reflex: something closer in the direction of travel than any
-    // static obstacle that was clear at the last decision can be now (it
-    // moved in: another UAV, or a corner from a blind spot). Go back.
+    // safety reflexes between lattice points; both fly back to the coordinate
+    // the move started from, which was free.
+    // 1. something is closer in the direction of travel than any static
+    //    obstacle clear at the last decision can be now (it moved in);
+    // 2. something beside (not behind) is within the clearance: another UAV
+    //    coming in from a blind spot between the cones.
     const Vec3 delta = state->target - input.position;
+    int travel = -1;
     for (int d = 0; d < kDirCount; ++d) {
+      if (delta[AxisOf(static_cast<Dir>(d))] * SignOf(static_cast<Dir>(d)) > kEps) travel = d;
+    }
+    bool abort = false;
+    for (int d = 0; d < kDirCount && travel >= 0 && !abort && !state->returning; ++d) {
+      if (!s.active[d]) continue;
       const Dir dir = static_cast<Dir>(d);
-      const double along = delta[AxisOf(dir)] * SignOf(dir);
-      if (along <= kEps || !s.active[d]) continue;
-      if (s.reading[d] < params.block_distance_m - (params.step_m - along) - 1e-6) {
-        const Vec3 back = state->origin;
-        state->origin = state->target;
-        state->target = back;
-        // deterministic back-off so two UAVs meeting head-on do not retry in lockstep
-        state->hold_ticks = static_cast<std::int16_t>(1 + (params.id * 7) % 13);
-        break;
+      if (d == travel) {
+        const double along = delta[AxisOf(dir)] * SignOf(dir);
+        abort = s.reading[d] < params.block_distance_m - (params.step_m - along) - 1e-6;
+      } else if (dir != Opposite(static_cast<Dir>(travel))) {
+        abort = s.reading[d] < params.keep_out_m;
       }
     }
+    if (abort) {
+      state->returning = true;
+      const Vec3 back = state->origin;
+      state->origin = state->target;
+      state->target = back;
+      // deterministic back-off so two UAVs meeting do not retry in lockstep
+      state->hold_ticks = static_cast<std::int16_t>(1 + (params.id * 7) % 13);
+    }
   }
-
   // dissolve beacon: the team leader, and every relay once it holds its final
   // slot (or leaves for its own goal), repeats the dissolve message so
   // followers behind a lost packet still learn it
