@@ -368,7 +368,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       const Dir down = DirOf(plane.n, false);
       const Dir order_even[3] = {back, side, down};
       const Dir order_odd[3] = {side, down, back};
-      const Dir* order = (state->counter & 1) ? order_odd : order_even;
+      const Dir* order = (state->counter & 1) ? order_even : order_odd;  // counter already counts this step
       for (int i = 0; i < 3; ++i) {
         if (!s.blocked[static_cast<int>(order[i])] && order[i] != state->blocked) {
           return Move(order[i], Mode::kAvoidHard);
@@ -543,8 +543,18 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   const double dy = goal.y - at.y;
   const double dz = goal.z - at.z;
   const double acc2 = params.accuracy_m * params.accuracy_m;
-  const bool xy_done = dx * dx + dy * dy <= acc2;
-  const bool yz_done = dy * dy + dz * dz <= acc2;
+  // a search is done within accuracy once it cannot get closer: it goes on to
+  // the lattice coordinate nearest the goal unless the way there is blocked,
+  // so a follower sits exactly on its slot and errors do not add up a tree
+  auto done_in = [&](Phase ph, double dist2) {
+    if (dist2 > acc2) return false;
+    Dir best = Dir::kFront;
+    Dir any_best = Dir::kFront;
+    bool any = false;
+    return !GreedyMove(params, PlaneOf(ph, params), s, at, goal, &best, &any, &any_best);
+  };
+  const bool xy_done = done_in(Phase::kXY, dx * dx + dy * dy);
+  const bool yz_done = done_in(Phase::kYZ, dy * dy + dz * dz);
   // the YZ search holds x: it lasts while x stays within accuracy of the goal
   // (or a YZ maneuver has left the plane on purpose), so its own sideways
   // moves do not send it back to the XY search
@@ -663,7 +673,12 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     const Message& m = input.inbox[i];
     if (static_cast<std::int32_t>(m.sender) != params.leader || params.leader < 0) continue;
     if (m.kind == MessageKind::kDissolve) {
-      if (!state->dissolved) dissolve_now = true;
+      if (!state->dissolved) {
+        dissolve_now = true;
+        // the dissolve carries where the leader holds: the slot is kept relative to it
+        state->leader_position = {m.position[0], m.position[1], m.position[2]};
+        state->has_leader_position = true;
+      }
     } else if (m.kind == MessageKind::kPosition && !state->dissolved) {
       if (!state->has_leader_position || m.sequence > state->leader_sequence) {
         state->leader_position = {m.position[0], m.position[1], m.position[2]};
@@ -698,7 +713,14 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
   } else if (at_target) {
     state->returning = false;
     ControllerOutput decided = out;
-    Decide(params, state, input, s, goal_changed, &decided);
+    Perception p = s;
+    if (state->aborted >= 0) {
+      // the move just aborted stays blocked for this decision, or the reflex
+      // and the planner would trade places forever
+      p.blocked[state->aborted] = true;
+      state->aborted = -1;
+    }
+    Decide(params, state, input, p, goal_changed, &decided);
     if (decided.send || !out.send) out = decided;
   } else {
     // safety reflexes between lattice points; both fly back to the coordinate
@@ -725,6 +747,7 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     }
     if (abort) {
       state->returning = true;
+      state->aborted = static_cast<std::int8_t>(travel);  // blocked at the next decision
       const Vec3 back = state->origin;
       state->origin = state->target;
       state->target = back;

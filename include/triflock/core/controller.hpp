@@ -116,6 +116,7 @@ struct ControllerState {
   bool layered = false;         // flying on this UAV's passage layer
   std::int16_t hold_ticks = 0;  // ticks to hover after an aborted move (deterministic back-off)
   bool returning = false;       // flying back after an aborted move
+  std::int8_t aborted = -1;     // direction of the aborted move (Dir), -1 for none
   std::int16_t pre_turn = 0;    // follow: steps to go on before turning round a lost corner
   Vec3 hit_point;               // m, where the current follow began
   Vec3 loop_mark;               // m, Brent cycle detection: the remembered coordinate
