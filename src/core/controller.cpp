@@ -323,15 +323,16 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
   switch (state->maneuver) {
     case Maneuver::kClimb: {
       const Dir climb = DirOf(plane.n, plane.n == 2);
-      if (!s.blocked[static_cast<int>(state->blocked)]) {
+      const bool high_enough = plane.n != 2 || at.z >= state->climb_min_z - kEps;
+      if (!s.blocked[static_cast<int>(state->blocked)] && high_enough) {
         state->maneuver = Maneuver::kCross;
         state->heading = state->blocked;
         state->commit = StepsFor(params.sensor_range_m, params.step_m);
-        return Move(state->heading, Mode::kAvoidMedium);
+        return Move(state->heading, state->maneuver_mode);
       }
       if (!s.blocked[static_cast<int>(climb)] && state->counter < kMaxClimbSteps) {
         ++state->counter;
-        return Move(climb, Mode::kAvoidMedium);
+        return Move(climb, state->maneuver_mode);
       }
       state->climb_failed = true;  // no way over: go round instead
       return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidMedium, true);
@@ -357,22 +358,30 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       return StartFollow(params, state, plane, s, at, goal, state->heading, Mode::kAvoidMedium, true);
     }
     case Maneuver::kBackOut: {
-      const bool still_hard = cls == Mode::kAvoidHard;
-      if ((!still_hard && state->counter >= 2) || state->counter >= kMaxBackOutSteps) {
+      // out of the pocket once nothing in the plane is seen any more (a lower
+      // altitude that only hides the lid does not count)
+      if ((cls == Mode::kCruise && state->counter >= 2) || state->counter >= kMaxBackOutSteps) {
+        // out: pass over the box (above its lid) when the way up is open,
+        // else go round it
+        const Dir up = DirOf(plane.n, plane.n == 2);
+        if (plane.n == 2 && !s.blocked[static_cast<int>(up)]) {
+          state->maneuver = Maneuver::kClimb;
+          state->counter = 1;
+          return Move(up, Mode::kAvoidHard);
+        }
         return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard, true);
       }
+      // diagonal: alternate backward with sideways (toward the goal's side
+      // first) or, when both sides are closed, downward
+      const bool even = (state->counter & 1) == 0;
       ++state->counter;
-      // diagonal: alternate backward and sideways (or downward, out of the plane)
       const Dir back = Opposite(state->blocked);
       const Dir side = state->heading;
       const Dir down = DirOf(plane.n, false);
-      const Dir order_even[3] = {back, side, down};
-      const Dir order_odd[3] = {side, down, back};
-      const Dir* order = (state->counter & 1) ? order_even : order_odd;  // counter already counts this step
-      for (int i = 0; i < 3; ++i) {
-        if (!s.blocked[static_cast<int>(order[i])] && order[i] != state->blocked) {
-          return Move(order[i], Mode::kAvoidHard);
-        }
+      const Dir order[4] = {even ? back : side, even ? side : Opposite(side), even ? Opposite(side) : down,
+                            even ? down : back};
+      for (const Dir d : order) {
+        if (!s.blocked[static_cast<int>(d)] && d != state->blocked) return Move(d, Mode::kAvoidHard);
       }
       return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard, true);
     }
@@ -433,6 +442,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
           state->maneuver_mode != Mode::kAvoidHard) {
         state->maneuver = Maneuver::kClimb;
         state->maneuver_mode = Mode::kAvoidMedium;
+        state->climb_min_z = at.z;
         state->counter = 1;
         return Move(climb, Mode::kAvoidMedium);
       }
@@ -487,6 +497,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
         state->maneuver_mode = Mode::kAvoidMedium;
         state->blocked = best_blocked;
         state->hit_point = at;
+        state->climb_min_z = at.z;
         state->counter = 1;
         return Move(climb, Mode::kAvoidMedium);
       }
@@ -498,6 +509,9 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       state->blocked = best_blocked;
       state->hit_point = at;
       state->counter = 0;
+      // passing over afterwards must clear the lid seen now
+      const int top = static_cast<int>(Dir::kTop);
+      state->climb_min_z = s.active[top] ? at.z + s.reading[top] + params.block_distance_m : at.z;
       // the sideways part of the diagonal goes toward the goal's side
       const int axis = AxisOf(Rotate(plane, best_blocked, 1));
       state->heading = DirOf(axis, goal[axis] - at[axis] >= 0.0);
@@ -543,11 +557,16 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   const double dy = goal.y - at.y;
   const double dz = goal.z - at.z;
   const double acc2 = params.accuracy_m * params.accuracy_m;
-  // a search is done within accuracy once it cannot get closer: it goes on to
-  // the lattice coordinate nearest the goal unless the way there is blocked,
-  // so a follower sits exactly on its slot and errors do not add up a tree
+  // a search is done within accuracy once it cannot get closer: the XY search
+  // goes on to the lattice x nearest the goal's (the YZ search holds x), the
+  // YZ search to the nearest lattice (y, z), unless the way there is blocked.
+  // So a follower sits exactly on its slot and errors do not add up a tree.
+  const double half_step = 0.5 * params.step_m;
+  const bool x_settled = Abs(dx) <= half_step + kEps ||
+                         s.blocked[static_cast<int>(DirOf(0, dx > 0.0))];
   auto done_in = [&](Phase ph, double dist2) {
     if (dist2 > acc2) return false;
+    if (ph == Phase::kXY) return x_settled;
     Dir best = Dir::kFront;
     Dir any_best = Dir::kFront;
     bool any = false;

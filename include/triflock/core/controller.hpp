@@ -124,6 +124,7 @@ struct ControllerState {
   std::int32_t loop_steps = 0;
   bool loop_flipped = false;    // the team leader has tried the other way round
   bool climb_failed = false;    // this maneuver found no way over the obstacle
+  double climb_min_z = 0.0;     // m, a climb goes at least this high (above a box's lid)
   double best_cost = 0.0;       // lowest goal cost seen for the current goal
   std::int32_t stall = 0;       // decisions without improving best_cost
   // messaging
