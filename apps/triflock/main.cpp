@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
     }
     if (*bench_cmd) return triflock::io::RunBench(bench, std::cout);
     if (*plot_cmd) {
-      triflock::io::PlotRun(plot_dir);
+      for (const auto& file : triflock::io::PlotRun(plot_dir)) std::printf("%s\n", file.string().c_str());
       return kExitAccomplished;
     }
   } catch (const triflock::scenario::ScenarioError& e) {

@@ -158,7 +158,8 @@ void RunRecorder::KeepFrame(const sim::Simulation& sim) {
     frame_sensors_.push_back(sim.sensor_bits()[i]);
     frame_linked_.push_back(sim.following()[i]);
   }
-  frame_min_sep_.push_back(s.min_separation_m ? nlohmann::json(*s.min_separation_m) : nlohmann::json(nullptr));
+  frame_min_sep_.push_back(s.min_separation_m ? nlohmann::ordered_json(*s.min_separation_m)
+                                              : nlohmann::ordered_json(nullptr));
   frame_formation_.push_back(s.formation_error_rms_m);
   const double span = sim.time() - last_frame_t_;
   frame_messages_per_s_.push_back(span > 0.0 ? static_cast<double>(messages_since_frame_) / span : 0.0);
@@ -211,7 +212,7 @@ void RunRecorder::Record(const sim::Simulation& sim) {
     const auto j = EventJson(e);
     events_buffer_ += j.dump();
     events_buffer_ += '\n';
-    if (report_events_.size() < kMaxReportEvents) report_events_.push_back(nlohmann::json::parse(j.dump()));
+    if (report_events_.size() < kMaxReportEvents) report_events_.push_back(j);
   }
   messages_since_frame_ += s.messages_sent;
   if (frames_seen_++ % stride_ == 0) KeepFrame(sim);
@@ -225,12 +226,12 @@ void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool in
   const sim::World& world = sim.world();
 
   // report data (docs/report-data.md)
-  nlohmann::json data;
+  nlohmann::ordered_json data;
   data["format"] = "triflock-report/1";
   data["name"] = world.def.name;
   data["arena"] = {{"min", {world.def.arena.min.x, world.def.arena.min.y, world.def.arena.min.z}},
                    {"max", {world.def.arena.max.x, world.def.arena.max.y, world.def.arena.max.z}}};
-  nlohmann::json obstacles = nlohmann::json::array();
+  nlohmann::ordered_json obstacles = nlohmann::ordered_json::array();
   for (const sim::Box& b : world.def.obstacles) {
     obstacles.push_back({b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z});
   }
@@ -238,7 +239,7 @@ void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool in
   data["uav_radius"] = world.def.uav.radius;
   data["sensors"] = {{"range", world.def.sensors.range}, {"fov_deg", world.def.sensors.fov_deg}};
   data["dt"] = world.def.sim.dt;
-  nlohmann::json uavs = nlohmann::json::array();
+  nlohmann::ordered_json uavs = nlohmann::ordered_json::array();
   for (std::int32_t i = 0; i < world.count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const bool leads = world.follower_start[k + 1] > world.follower_start[k];
@@ -248,7 +249,7 @@ void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool in
                     {"role", leads && follows ? "both" : (follows ? "follower" : "leader")}});
   }
   data["uavs"] = std::move(uavs);
-  nlohmann::json modes = nlohmann::json::array();
+  nlohmann::ordered_json modes = nlohmann::ordered_json::array();
   for (int k = 0; k < core::kModeCount; ++k) modes.push_back(core::ModeName(static_cast<core::Mode>(k)));
   data["modes"] = std::move(modes);
   data["directions"] = {"front", "back", "left", "right", "top", "bottom"};
@@ -262,7 +263,7 @@ void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool in
   data["series"] = {{"min_separation_m", frame_min_sep_},
                     {"formation_error_m", frame_formation_},
                     {"messages_per_s", frame_messages_per_s_}};
-  data["metrics"] = nlohmann::json::parse(metrics.dump());
+  data["metrics"] = metrics;
   data["events"] = report_events_;
 
   trajectory_.Commit();

@@ -71,12 +71,12 @@ class RunRecorder {
   std::vector<std::uint8_t> frame_mode_;
   std::vector<std::uint8_t> frame_sensors_;
   std::vector<std::uint8_t> frame_linked_;
-  std::vector<nlohmann::json> frame_min_sep_;
+  std::vector<nlohmann::ordered_json> frame_min_sep_;
   std::vector<double> frame_formation_;
   std::vector<double> frame_messages_per_s_;
   std::int64_t messages_since_frame_ = 0;
   double last_frame_t_ = 0.0;
-  nlohmann::json report_events_ = nlohmann::json::array();
+  nlohmann::ordered_json report_events_ = nlohmann::ordered_json::array();
 };
 
 }  // namespace triflock::io
