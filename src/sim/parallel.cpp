@@ -22,15 +22,16 @@ ThreadPool::~ThreadPool() {
   for (auto& t : workers_) t.join();
 }
 
-void ThreadPool::For(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& fn) {
+void ThreadPool::Run(std::int64_t n, Job job, void* context) {
   const int threads = size();
   if (threads == 1 || n < kMinPerThread * 2) {
-    if (n > 0) fn(0, n);
+    if (n > 0) job(context, 0, n);
     return;
   }
   {
     std::lock_guard lock(mutex_);
-    job_ = &fn;
+    job_ = job;
+    context_ = context;
     n_ = n;
     pending_ = threads - 1;
     ++generation_;
@@ -38,16 +39,18 @@ void ThreadPool::For(std::int64_t n, const std::function<void(std::int64_t, std:
   wake_.notify_all();
   // the calling thread takes chunk 0
   const std::int64_t chunk = (n + threads - 1) / threads;
-  fn(0, std::min(n, chunk));
+  job(context, 0, std::min(n, chunk));
   std::unique_lock lock(mutex_);
   done_.wait(lock, [this] { return pending_ == 0; });
   job_ = nullptr;
+  context_ = nullptr;
 }
 
 void ThreadPool::Work(int index) {
   std::uint64_t seen = 0;
   for (;;) {
-    const std::function<void(std::int64_t, std::int64_t)>* job;
+    Job job;
+    void* context;
     std::int64_t n;
     {
       std::unique_lock lock(mutex_);
@@ -55,12 +58,13 @@ void ThreadPool::Work(int index) {
       if (stop_) return;
       seen = generation_;
       job = job_;
+      context = context_;
       n = n_;
     }
     const std::int64_t chunk = (n + size() - 1) / size();
     const std::int64_t begin = std::min(n, chunk * index);
     const std::int64_t end = std::min(n, begin + chunk);
-    if (begin < end) (*job)(begin, end);
+    if (begin < end) job(context, begin, end);
     {
       std::lock_guard lock(mutex_);
       if (--pending_ == 0) done_.notify_one();

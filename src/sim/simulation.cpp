@@ -93,6 +93,10 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   controller_->Init(world_);
   for (std::size_t i = 0; i < n; ++i) outputs_[i].target = world.starts[i];
   events_.reserve(64);
+  // at most one transmission per sender per step, to at most two followers each
+  in_flight_.reserve(n * static_cast<std::size_t>(2 * (world.latency_steps + 1)));
+  touching_now_.reserve(64);
+  touching_pairs_.reserve(64);
 }
 
 bool Simulation::MissionAccomplished() const {
@@ -196,8 +200,8 @@ void Simulation::Sense() {
 void Simulation::Think() {
   // deliver the messages due now
   std::fill(inbox_count_.begin(), inbox_count_.end(), 0);
-  while (!in_flight_.empty() && in_flight_.front().deliver_step <= step_) {
-    const Pending& p = in_flight_.front();
+  while (in_flight_head_ < in_flight_.size() && in_flight_[in_flight_head_].deliver_step <= step_) {
+    const Pending& p = in_flight_[in_flight_head_];
     const auto r = static_cast<std::size_t>(p.receiver);
     if (inbox_count_[r] < kInboxCapacity) {
       inbox_[r * kInboxCapacity + inbox_count_[r]++] = p.message;
@@ -205,7 +209,12 @@ void Simulation::Think() {
     } else {
       ++inbox_overflow_;
     }
-    in_flight_.pop_front();
+    ++in_flight_head_;
+  }
+  // drop the delivered prefix in place once it is most of the buffer (no allocation)
+  if (in_flight_head_ > 0 && in_flight_head_ * 2 >= in_flight_.size()) {
+    in_flight_.erase(in_flight_.begin(), in_flight_.begin() + static_cast<std::ptrdiff_t>(in_flight_head_));
+    in_flight_head_ = 0;
   }
   const double t = time();
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
@@ -288,7 +297,8 @@ void Simulation::Observe() {
 
   // separation and UAV-UAV contacts (pairs i < j)
   double min_sep2 = std::numeric_limits<double>::infinity();
-  std::vector<std::uint64_t> touching;
+  std::vector<std::uint64_t>& touching = touching_now_;
+  touching.clear();
   const double contact2 = 4.0 * radius * radius;
   for (std::size_t i = 0; i < n; ++i) {
     ForNeighbours(i, world_.uav_cell_m, [&](std::size_t j, double d2) {

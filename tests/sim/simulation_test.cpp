@@ -287,10 +287,6 @@ TEST(Radio, LatencyDelaysTheFollowersReaction) {
 
 TEST(SimulationNoAllocation, StepAllocatesNothingAfterWarmUp) {
   // Box2D's rule: after the first steps there are no further per-step allocations.
-  GTEST_SKIP() << "known: Simulation::Step allocates per step: Sense() builds a std::function from a lambda "
-                  "of 5 captures (40 B, over libstdc++'s 16 B small buffer) for ThreadPool::For every step, "
-                  "and Act()'s std::deque in_flight_ allocates a 480 B node every ~12 messages. "
-                  "Remove this skip once they are fixed.";
   const World world = BuildWorld(SwarmWorld(5));
   Simulation sim(world, 1);
   for (int i = 0; i < 200; ++i) sim.Step();

@@ -6,7 +6,7 @@
 
 #include <condition_variable>
 #include <cstdint>
-#include <functional>
+#include <type_traits>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -24,16 +24,24 @@ class ThreadPool {
 
   // Calls fn(begin, end) over [0, n) in contiguous chunks, on every thread;
   // returns when all chunks are done. Small loops run on the calling thread.
-  void For(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& fn);
+  // Never allocates (the callable is passed by reference, not wrapped).
+  template <class Fn>
+  void For(std::int64_t n, Fn&& fn) {
+    Run(n, [](void* f, std::int64_t b, std::int64_t e) { (*static_cast<std::remove_reference_t<Fn>*>(f))(b, e); },
+        static_cast<void*>(&fn));
+  }
 
  private:
+  using Job = void (*)(void*, std::int64_t, std::int64_t);
+  void Run(std::int64_t n, Job job, void* context);
   void Work(int index);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable done_;
-  const std::function<void(std::int64_t, std::int64_t)>* job_ = nullptr;
+  Job job_ = nullptr;
+  void* context_ = nullptr;
   std::int64_t n_ = 0;
   std::uint64_t generation_ = 0;
   int pending_ = 0;

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -133,7 +132,8 @@ class Simulation {
     core::Message message;
   };
   static constexpr int kInboxCapacity = 4;
-  std::deque<Pending> in_flight_;
+  std::vector<Pending> in_flight_;            // FIFO from in_flight_head_ (constant latency keeps it ordered)
+  std::size_t in_flight_head_ = 0;
   std::vector<core::Message> inbox_;         // count x kInboxCapacity
   std::vector<std::uint8_t> inbox_count_;
   std::int64_t inbox_overflow_ = 0;
@@ -149,6 +149,7 @@ class Simulation {
   std::vector<double> wait_time_;
   std::vector<std::uint8_t> touching_obstacle_;
   std::vector<std::uint64_t> touching_pairs_;  // sorted i * count + j, i < j
+  std::vector<std::uint64_t> touching_now_;    // this step's pairs (reused storage)
   std::vector<double> narrow_first_, narrow_last_;
   std::vector<std::uint8_t> in_narrow_;
   std::vector<std::uint8_t> goal_reached_;
