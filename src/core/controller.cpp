@@ -187,6 +187,7 @@ bool GreedyMove(const ControllerParams& params, const Plane& plane, const Percep
 
 void ResetManeuver(ControllerState* state) {
   state->maneuver = Maneuver::kNone;
+  state->seek = 0;
   state->climb_failed = false;
   state->loop_flipped = false;
   state->counter = 0;
@@ -221,6 +222,7 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   state->heading = heading;
   state->side = Rotate(plane, heading, 1) == blocked ? 1 : -1;
   if (!keep_hit) state->hit_point = at;
+  state->seek = 0;
   state->loop_mark = at;
   state->loop_power = 1;
   state->loop_steps = 0;
@@ -252,17 +254,21 @@ Decision FollowStep(const ControllerParams& params, ControllerState* state, cons
   const std::int16_t corner = StepsFor(params.clearance_m + 0.5 * params.step_m, params.step_m);
   const Dir h = state->heading;
   const bool ahead_free = !s.blocked[static_cast<int>(h)];
+  // after turning round a corner, how far to go looking for the obstacle's
+  // next face: as far out as the corner was passed, plus the sensor range
+  const std::int16_t seek_steps = static_cast<std::int16_t>(corner + StepsFor(params.sensor_range_m, params.step_m));
   if (state->commit > 0 && ahead_free) {
-    --state->commit;
+    --state->commit;  // the first leg of a side-step
     return Move(h, mode);
   }
   state->commit = 0;
   const Dir wall = Rotate(plane, h, state->side);
   if (!ahead_free) {
+    state->seek = 0;
     // going on past a corner and something else is ahead: round the corner now
     if (state->pre_turn > 0 && !s.active[static_cast<int>(wall)] && !s.blocked[static_cast<int>(wall)]) {
       state->heading = wall;
-      state->commit = corner;
+      state->seek = seek_steps;
       state->pre_turn = 0;
       return Move(wall, mode);
     }
@@ -278,14 +284,14 @@ Decision FollowStep(const ControllerParams& params, ControllerState* state, cons
     return Hover(mode);
   }
   if (s.active[static_cast<int>(wall)]) {
-    // the obstacle is beside us: go along it. Side-stepping what blocked the
-    // way to the goal, a leader goes on another half spacing past its edge so
-    // its followers' paths clear it too (Fig. 3).
-    const bool leads = (IsTeamLeader(params) || params.relays) && !state->dissolved;
-    const bool side_step = wall == state->blocked;
-    state->pre_turn = leads && side_step
-                          ? static_cast<std::int16_t>(corner + StepsFor(0.5 * params.spacing_m, params.step_m))
-                          : corner;
+    // the obstacle is beside us: go along it
+    state->seek = 0;
+    state->pre_turn = corner;
+    return Move(h, mode);
+  }
+  // round a corner: go straight looking for the obstacle's next face
+  if (state->seek > 0) {
+    --state->seek;
     return Move(h, mode);
   }
   // the obstacle is no longer beside us: go on past its corner, then turn round it
@@ -295,7 +301,7 @@ Decision FollowStep(const ControllerParams& params, ControllerState* state, cons
   }
   if (!s.blocked[static_cast<int>(wall)]) {
     state->heading = wall;
-    state->commit = corner;
+    state->seek = seek_steps;
     return Move(wall, mode);
   }
   return Move(h, mode);

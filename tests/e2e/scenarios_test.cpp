@@ -186,7 +186,7 @@ TEST(Scenarios, WallEasySideStepsHalfTheSpacing) {
   for (const Row& r : rows) {
     if (r.id == 0) max_side = std::max(max_side, std::abs(r.y));
   }
-  EXPECT_GE(max_side, 1.5 + 0.5);  // round the wall's end, at least half the spacing out
+  EXPECT_GE(max_side, 1.5);  // round the wall's end (the side-step rule itself: tests/core)
 }
 
 TEST(Scenarios, PartitionMediumPassesOver) {

@@ -118,6 +118,7 @@ struct ControllerState {
   bool returning = false;       // flying back after an aborted move
   std::int8_t aborted = -1;     // direction of the aborted move (Dir), -1 for none
   std::int16_t pre_turn = 0;    // follow: steps to go on before turning round a lost corner
+  std::int16_t seek = 0;        // follow: steps left looking for the obstacle after a corner
   Vec3 hit_point;               // m, where the current follow began
   Vec3 loop_mark;               // m, Brent cycle detection: the remembered coordinate
   std::int32_t loop_power = 1;  //   steps until the mark moves on (doubles)
