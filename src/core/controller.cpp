@@ -443,7 +443,8 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       // a partition (Pi / Gamma): the obstacle closes in on two sides while the
       // way out of the plane is free -> pass over it (medium), once per maneuver
       const Dir climb = DirOf(plane.n, plane.n == 2);
-      if (cls == Mode::kAvoidMedium && !state->climb_failed && s.blocked[static_cast<int>(state->heading)] &&
+      if (cls == Mode::kAvoidMedium && !state->climb_failed && !(is_slot && !state->dissolved) &&
+          s.blocked[static_cast<int>(state->heading)] &&
           s.active[static_cast<int>(Rotate(plane, state->heading, state->side))] && !s.blocked[static_cast<int>(climb)] &&
           state->maneuver_mode != Mode::kAvoidHard) {
         state->maneuver = Maneuver::kClimb;
@@ -497,8 +498,11 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
   }
   switch (cls) {
     case Mode::kAvoidMedium: {
+      // passing over is the leaders' move: followers in formation, packed
+      // close together, go round instead and keep to their plane, where
+      // their sensors see each other coming
       const Dir climb = DirOf(plane.n, plane.n == 2);
-      if (!s.blocked[static_cast<int>(climb)]) {
+      if (!s.blocked[static_cast<int>(climb)] && !(is_slot && !state->dissolved)) {
         state->maneuver = Maneuver::kClimb;
         state->maneuver_mode = Mode::kAvoidMedium;
         state->blocked = best_blocked;
