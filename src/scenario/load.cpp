@@ -495,6 +495,11 @@ class Parser {
   }
 
   template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, std::vector<sim::UavFailure>& out, const Tags&... tags) {
+    List(path, node, out, tags...);
+  }
+
+  template <class... Tags>
   void Read(const Path& path, const YAML::Node& node, std::vector<sim::Box>&, const Tags&...) {
     Obstacles(path, node);
   }
@@ -1102,6 +1107,22 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
       if (!fresh) {
         doc.FailAt(Child(entry, "uav"),
                    fmt::format("UAV {} already has an individual goal (mission.individual[{}])", uav, it->second));
+      }
+    }
+  }
+  // UAV failures: each UAV of the swarm fails at most once
+  {
+    std::unordered_map<std::int32_t, std::size_t> seen;
+    for (std::size_t j = 0; j < world.faults.uav_failures.size(); ++j) {
+      const std::int32_t uav = world.faults.uav_failures[j].uav;
+      const Path entry = Item({"faults", "uav_failures"}, j);
+      if (uav >= count)
+        doc.FailAt(Child(entry, "uav"), fmt::format("UAV {} is not in the swarm (count {})", uav, count));
+      const auto [it, fresh] = seen.emplace(uav, j);
+      if (!fresh) {
+        doc.FailAt(Child(entry, "uav"),
+                   fmt::format("UAV {} already fails at t = {} s (faults.uav_failures[{}])", uav,
+                               world.faults.uav_failures[it->second].at, it->second));
       }
     }
   }

@@ -59,6 +59,9 @@ TEST(ScenarioLoad, MinimalScenarioTakesEveryDefault) {
   EXPECT_EQ(world.mission.waypoints[0], (sim::Vec3{12, 0, 1.2}));
   EXPECT_TRUE(world.mission.individual.empty());
   EXPECT_TRUE(world.obstacles.empty());
+  EXPECT_EQ(world.faults.sensor_noise, 0);
+  EXPECT_EQ(world.faults.sensor_dropout, 0);
+  EXPECT_TRUE(world.faults.uav_failures.empty());
 }
 
 TEST(ScenarioLoad, LatticeIsResolvedToItsExplicitLinks) {
@@ -173,6 +176,62 @@ TEST(ScenarioLoad, QuotedNamesAndNumbersWithSigns) {
 TEST(ScenarioLoad, SeedAcceptsTheFullUnsignedRange) {
   const sim::WorldDef world = LoadScenarioText(std::string(kMinimal) + "seed: 18446744073709551615\n", "s.yaml");
   EXPECT_EQ(world.seed, 18446744073709551615ull);
+}
+
+TEST(ScenarioFaults, SectionIsRead) {
+  const sim::WorldDef world = LoadScenarioText(std::string(kMinimal) +
+                                                   "comms: {range: 30, latency: 0.2, loss: 0.3}\n"
+                                                   "faults:\n"
+                                                   "  sensor_noise: 0.01\n"
+                                                   "  sensor_dropout: 0.05\n"
+                                                   "  uav_failures: [{uav: 2, at: 6.0}, {uav: 0, at: 0}]\n",
+                                               "f.yaml");
+  EXPECT_EQ(world.faults.sensor_noise, 0.01);
+  EXPECT_EQ(world.faults.sensor_dropout, 0.05);
+  ASSERT_EQ(world.faults.uav_failures.size(), 2u);
+  EXPECT_EQ(world.faults.uav_failures[0].uav, 2);
+  EXPECT_EQ(world.faults.uav_failures[0].at, 6.0);
+  EXPECT_EQ(world.faults.uav_failures[1].uav, 0);  // the team leader may fail, at the start too
+  EXPECT_EQ(world.faults.uav_failures[1].at, 0.0);
+  EXPECT_EQ(world.comms.latency, 0.2);
+  EXPECT_EQ(world.comms.loss, 0.3);
+}
+
+TEST(ScenarioFaults, BoundsAreInclusiveAndAnEmptyListIsNoFailure) {
+  const sim::WorldDef world = LoadScenarioText(
+      std::string(kMinimal) + "faults: {sensor_noise: 0, sensor_dropout: 1, uav_failures: []}\n", "f.yaml");
+  EXPECT_EQ(world.faults.sensor_dropout, 1.0);
+  EXPECT_TRUE(world.faults.uav_failures.empty());
+  // a failure after max_time is allowed: it never happens
+  LoadOptions late;
+  late.overrides = {"faults.uav_failures=[{uav: 4, at: 1e6}]"};
+  EXPECT_EQ(LoadScenarioText(kMinimal, "f.yaml", late).faults.uav_failures[0].at, 1e6);
+}
+
+TEST(ScenarioFaults, ErrorsNameTheKey) {
+  struct Case {
+    const char* faults;
+    const char* what;
+  };
+  const Case cases[] = {
+      {"faults: {sensor_noise: -0.01}", "t.yaml:5:24: faults.sensor_noise: must be >= 0 (got -0.01)"},
+      {"faults: {sensor_dropout: 1.5}", "t.yaml:5:26: faults.sensor_dropout: must be in [0, 1] (got 1.5)"},
+      {"faults: {sensor_noise: .nan}", "t.yaml:5:24: faults.sensor_noise: must be a finite number (got .nan)"},
+      {"faults: {uav_failures: [{uav: 5, at: 1}]}",
+       "t.yaml:5:31: faults.uav_failures[0].uav: UAV 5 is not in the swarm (count 5)"},
+      {"faults: {uav_failures: [{uav: -1, at: 1}]}",
+       "t.yaml:5:31: faults.uav_failures[0].uav: must be an integer in [0, 9999999] (got -1)"},
+      {"faults: {uav_failures: [{uav: 1, at: -2}]}", "t.yaml:5:38: faults.uav_failures[0].at: must be >= 0 (got -2)"},
+      {"faults: {uav_failures: [{uav: 1}]}", "t.yaml:5:25: faults.uav_failures[0].at: required key missing"},
+      {"faults: {uav_failures: [{uav: 1, at: 2}, {uav: 1, at: 3}]}",
+       "t.yaml:5:48: faults.uav_failures[1].uav: UAV 1 already fails at t = 2 s (faults.uav_failures[0])"},
+      {"faults: {uav_failures: {uav: 1, at: 2}}", "t.yaml:5:24: faults.uav_failures: expected a list, got a mapping"},
+      {"faults: {sensor_nois: 0.1}", "t.yaml:5:10: faults.sensor_nois: unknown key (did you mean `sensor_noise`?)"},
+  };
+  for (const Case& c : cases) {
+    const ScenarioError error = LoadError(std::string(kMinimal) + c.faults + "\n");
+    EXPECT_EQ(std::string(error.what()), c.what) << c.faults;
+  }
 }
 
 TEST(ScenarioOverrides, SetReplacesValuesBeforeValidation) {

@@ -52,6 +52,13 @@ void ExpectSameWorld(const sim::WorldDef& a, const sim::WorldDef& b) {
     EXPECT_EQ(a.mission.individual[i].uav, b.mission.individual[i].uav);
     EXPECT_EQ(a.mission.individual[i].goal, b.mission.individual[i].goal);
   }
+  EXPECT_EQ(a.faults.sensor_noise, b.faults.sensor_noise);
+  EXPECT_EQ(a.faults.sensor_dropout, b.faults.sensor_dropout);
+  ASSERT_EQ(a.faults.uav_failures.size(), b.faults.uav_failures.size());
+  for (std::size_t i = 0; i < a.faults.uav_failures.size(); ++i) {
+    EXPECT_EQ(a.faults.uav_failures[i].uav, b.faults.uav_failures[i].uav) << i;
+    EXPECT_EQ(a.faults.uav_failures[i].at, b.faults.uav_failures[i].at) << i;
+  }
   ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
   for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
     EXPECT_EQ(a.obstacles[i].min, b.obstacles[i].min) << i;
@@ -70,6 +77,10 @@ constexpr const char* kEverything =
     "sensors: {range: 0.6, fov_deg: 30.5, rate_hz: 20, detect_uavs: false}\n"
     "planner: {step: 0.15, weights: [2, 4, 0.30000000000000004], accuracy: 0.1}\n"
     "comms: {range: 12.5, latency: 0.02, loss: 0.1}\n"
+    "faults:\n"
+    "  sensor_noise: 0.010000000000000002\n"
+    "  sensor_dropout: 0.05\n"
+    "  uav_failures: [{uav: 2, at: 6.1}, {uav: 0, at: 0.30000000000000004}]\n"
     "swarm:\n"
     "  count: 4\n"
     "  leader_start: [0.5, 0.25, 1.3]\n"
@@ -118,6 +129,17 @@ TEST(ScenarioResolved, RoundTripsDefaultsAndTheLattice) {
   EXPECT_EQ(yaml.find("starts:"), std::string::npos);  // starts only when given
   EXPECT_EQ(yaml.find("obstacles:"), std::string::npos);
   EXPECT_EQ(yaml.find("goal:"), std::string::npos);  // the goal is written as the waypoint list
+  EXPECT_NE(yaml.find("faults:\n  sensor_noise: 0\n  sensor_dropout: 0\n"), std::string::npos);
+  EXPECT_EQ(yaml.find("uav_failures:"), std::string::npos);  // no failures: left out
+}
+
+TEST(ScenarioResolved, WritesTheFaults) {
+  const sim::WorldDef world = LoadScenarioText(kEverything, "everything.yaml");
+  const std::string yaml = ResolvedYaml(world);
+  EXPECT_NE(yaml.find("faults:\n  sensor_noise: 0.010000000000000002\n  sensor_dropout: 0.05\n"
+                      "  uav_failures:\n    - {uav: 2, at: 6.1}\n    - {uav: 0, at: 0.30000000000000004}\n"),
+            std::string::npos)
+      << yaml;
 }
 
 TEST(ScenarioResolved, OverridesAndSeedAreResolved) {
@@ -194,6 +216,9 @@ TEST(ScenarioResolved, FormatReferenceNamesEveryKey) {
   sim::IndividualGoal goal;
   KeyCollector individual{"mission.individual[]", &keys};
   fields::Fields(individual, goal);
+  sim::UavFailure failure;
+  KeyCollector failures{"faults.uav_failures[]", &keys};
+  fields::Fields(failures, failure);
   for (const std::string& key : keys) {
     const std::string last = key.substr(key.rfind('.') + 1);
     EXPECT_NE(doc.find("`" + last + "`"), std::string::npos) << key << " is not described in docs/scenario-format.md";

@@ -5,7 +5,8 @@
 //
 // A visitor is called as v("key", field, tags...). Tags a visitor does not
 // care about are ignored. Checks that span several keys (arena min < max,
-// spacing > sensors.range, the formation tree, starts and goals in free space)
+// spacing > sensors.range, the formation tree, starts and goals in free space,
+// failing UAVs in the swarm)
 // live in the loader, src/scenario/load.cpp.
 #pragma once
 
@@ -99,6 +100,17 @@ template <class V> void Fields(V& v, sim::MissionDef& m) {
   v("individual", m.individual, OmitIfEmpty{});
 }
 
+template <class V> void Fields(V& v, sim::UavFailure& f) {
+  v("uav", f.uav, Required{}, IntIn{0, kMaxUavs - 1});
+  v("at", f.at, Required{}, NonNegative{});
+}
+
+template <class V> void Fields(V& v, sim::FaultsDef& f) {
+  v("sensor_noise", f.sensor_noise, NonNegative{});
+  v("sensor_dropout", f.sensor_dropout, Closed{0, 1});
+  v("uav_failures", f.uav_failures, OmitIfEmpty{});
+}
+
 template <class V> void Fields(V& v, sim::Box& b) {
   v("min", b.min, Required{});
   v("max", b.max, Required{});
@@ -145,6 +157,7 @@ template <class V> void Fields(V& v, sim::WorldDef& w) {
   v("sensors", w.sensors);
   v("planner", w.planner);
   v("comms", w.comms);
+  v("faults", w.faults);
   v("swarm", w.swarm, Required{});
   v("mission", w.mission, Required{});
   v("obstacles", w.obstacles, OmitIfEmpty{});  // shapes in; boxes out

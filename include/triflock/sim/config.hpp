@@ -76,6 +76,17 @@ struct MissionDef {
   std::vector<IndividualGoal> individual;
 };
 
+struct UavFailure {
+  std::int32_t uav = 0;
+  double at = 0;           // s, when it stops flying: it lands straight down and stays
+};
+
+struct FaultsDef {
+  double sensor_noise = 0;     // m, standard deviation added to each range reading
+  double sensor_dropout = 0;   // probability that a reading is missing (reads as nothing)
+  std::vector<UavFailure> uav_failures;
+};
+
 struct WorldDef {
   std::string name;
   std::uint64_t seed = 1;
@@ -88,6 +99,7 @@ struct WorldDef {
   SwarmDef swarm;
   MissionDef mission;
   std::vector<Box> obstacles;    // every shape expanded to boxes
+  FaultsDef faults;
 };
 
 }  // namespace triflock::sim
