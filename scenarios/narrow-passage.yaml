@@ -3,9 +3,9 @@
 # distinct altitude layers. metrics.json reports the volume flow rate.
 format: triflock/1
 name: narrow-passage
-arena:    { min: [-3, -4, 0], max: [15, 4, 3] }
+arena:    { min: [-3, -4, 0], max: [21, 4, 3] }
 swarm:    { count: 5, leader_start: [0, 0, 1.2] }
-mission:  { goal: [12, 0, 1.2] }
+mission:  { goal: [18, 0, 1.2] }
 obstacles:
   - box: { min: [6.0, -4.0, 0], max: [6.6, -0.35, 3] }
   - box: { min: [6.0,  0.35, 0], max: [6.6,  4.0, 3] }

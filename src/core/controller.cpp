@@ -16,6 +16,7 @@ const char* ModeName(Mode mode) {
     case Mode::kBoost: return "boost";
     case Mode::kLayered: return "layered";
     case Mode::kDone: return "done";
+    case Mode::kFailed: return "failed";
   }
   return "cruise";
 }
@@ -93,12 +94,13 @@ Perception Perceive(const ControllerParams& params, ControllerState* state, cons
   return out;
 }
 
-bool IsTeamLeader(const ControllerParams& params) { return params.leader < 0; }
+// The whole team's leader: UAV 0, or the follower promoted when it failed.
+bool LeadsTeam(const ControllerState& state) { return state.root; }
 
 // The point this UAV is flying to, if it has one.
 bool CurrentGoal(const ControllerParams& params, const ControllerState& state, Vec3* goal, bool* is_slot) {
   *is_slot = false;
-  if (IsTeamLeader(params)) {
+  if (LeadsTeam(state)) {
     if (!state.dissolved) {
       if (params.waypoint_count <= 0) return false;
       *goal = params.waypoints[state.waypoint];
@@ -115,7 +117,7 @@ bool CurrentGoal(const ControllerParams& params, const ControllerState& state, V
     return true;
   }
   if (!state.has_leader_position) return false;
-  *goal = state.leader_position + params.slot_offset;
+  *goal = state.leader_position + state.slot_offset;
   *is_slot = true;
   return true;
 }
@@ -125,6 +127,8 @@ Message MakeMessage(const ControllerParams& params, ControllerState* state, Mess
   m.kind = kind;
   m.sender = static_cast<std::uint32_t>(params.id);
   m.sequence = state->sequence++;
+  m.flags = state->root ? kFlagRoot : 0;
+  m.waypoint = static_cast<std::uint16_t>(state->waypoint);
   m.position[0] = static_cast<float>(at.x);
   m.position[1] = static_cast<float>(at.y);
   m.position[2] = static_cast<float>(at.z);
@@ -205,12 +209,13 @@ std::int16_t StepsFor(double distance_m, double step_m) {
 // over to following and keeps the point where the obstacle was met.
 Decision StartFollow(const ControllerParams& params, ControllerState* state, const Plane& plane,
                      const Perception& s, Vec3 at, Vec3 goal, Dir blocked, Mode mode, bool keep_hit = false) {
-  // side-step toward the goal's side; a follower without a lateral preference
-  // turns toward its leader's side (the leader's path is known to be open).
+  // side-step toward the goal's side; a follower turns toward its leader's
+  // side first: the leader got through, so its side is known to be open
   const int axis = AxisOf(Rotate(plane, blocked, 1));
   double lateral = goal[axis] - at[axis];
-  if (Abs(lateral) < params.step_m * 0.5 && !IsTeamLeader(params) && state->has_leader_position) {
-    lateral = state->leader_position[axis] - at[axis];
+  if (!LeadsTeam(*state) && state->has_leader_position) {
+    const double to_leader = state->leader_position[axis] - at[axis];
+    if (Abs(to_leader) >= params.step_m * 0.5) lateral = to_leader;
   }
   Dir first = DirOf(axis, true);
   if (lateral < -params.step_m * 0.5) first = DirOf(axis, false);
@@ -229,7 +234,7 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   state->counter = 0;
   state->pre_turn = 0;
   // a leader side-steps at least half the spacing so its followers clear too
-  const bool leads = (IsTeamLeader(params) || params.relays) && !state->dissolved;
+  const bool leads = (LeadsTeam(*state) || params.relays) && !state->dissolved;
   state->commit = leads ? StepsFor(params.spacing_m * 0.5, params.step_m) : 0;
   if (s.blocked[static_cast<int>(heading)]) {
     // boxed in on both sides: back away along the blocked direction's opposite
@@ -401,12 +406,21 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
         break;
       }
       // a follower close to its slot settles for it: the residual is formation
-      // error, and the slot moves on with the leader anyway
+      // error, and the slot moves on with the leader anyway. Nor does a
+      // follower follow anything (two followers following each other drift
+      // off together) farther than four spacings from where it began.
       if (is_slot && !state->dissolved) {
         const Vec3 delta = goal - at;
         if (Dot(delta, delta) <= params.spacing_m * params.spacing_m) {
           ResetManeuver(state);
           return Hover(Mode::kWait);
+        }
+        const Vec3 away = at - state->hit_point;
+        if (Dot(away, away) > 16.0 * params.spacing_m * params.spacing_m) {
+          ResetManeuver(state);
+          state->best_cost = cost;
+          state->stall = 0;
+          break;
         }
       }
       // a closed loop without getting closer (Brent's cycle detection, O(1)
@@ -416,7 +430,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       // follower whose slot moves, plain cost descent takes over from here.
       if (Abs(at.x - state->loop_mark.x) < kEps && Abs(at.y - state->loop_mark.y) < kEps &&
           Abs(at.z - state->loop_mark.z) < kEps) {
-        const bool static_goal = IsTeamLeader(params) || state->dissolved;
+        const bool static_goal = LeadsTeam(*state) || state->dissolved;
         if (static_goal && !state->loop_flipped) {
           state->side = static_cast<std::int8_t>(-state->side);
           state->heading = Opposite(state->heading);
@@ -443,8 +457,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       // a partition (Pi / Gamma): the obstacle closes in on two sides while the
       // way out of the plane is free -> pass over it (medium), once per maneuver
       const Dir climb = DirOf(plane.n, plane.n == 2);
-      if (cls == Mode::kAvoidMedium && !state->climb_failed && !(is_slot && !state->dissolved) &&
-          s.blocked[static_cast<int>(state->heading)] &&
+      if (cls == Mode::kAvoidMedium && !state->climb_failed && s.blocked[static_cast<int>(state->heading)] &&
           s.active[static_cast<int>(Rotate(plane, state->heading, state->side))] && !s.blocked[static_cast<int>(climb)] &&
           state->maneuver_mode != Mode::kAvoidHard) {
         state->maneuver = Maneuver::kClimb;
@@ -498,11 +511,8 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
   }
   switch (cls) {
     case Mode::kAvoidMedium: {
-      // passing over is the leaders' move: followers in formation, packed
-      // close together, go round instead and keep to their plane, where
-      // their sensors see each other coming
       const Dir climb = DirOf(plane.n, plane.n == 2);
-      if (!s.blocked[static_cast<int>(climb)] && !(is_slot && !state->dissolved)) {
+      if (!s.blocked[static_cast<int>(climb)]) {
         state->maneuver = Maneuver::kClimb;
         state->maneuver_mode = Mode::kAvoidMedium;
         state->blocked = best_blocked;
@@ -549,7 +559,7 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   out->decided = true;
 
   // the team leader waits while its followers assemble
-  if (IsTeamLeader(params) && input.time_s < params.depart_time_s) {
+  if (LeadsTeam(*state) && input.time_s < params.depart_time_s) {
     state->mode = Mode::kWait;
     return;
   }
@@ -626,7 +636,7 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   const bool reached = xy_done && yz_done;
   if (reached) {
     ResetManeuver(state);
-    if (IsTeamLeader(params) && !state->dissolved) {
+    if (LeadsTeam(*state) && !state->dissolved) {
       state->phase = Phase::kXY;  // a new goal starts with the XY search
       state->hold_z = at.z;
       if (state->waypoint + 1 < params.waypoint_count) {
@@ -663,12 +673,14 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   if (decision.move) {
     SetTarget(params, state, at, decision.dir);
   }
+  // inside a narrow passage a follower flies on its layer whatever it avoids
+  if (state->layered && state->in_narrow && decision.mode != Mode::kDone) decision.mode = Mode::kLayered;
   state->mode = decision.mode;
 
   // open-loop messaging: a leader sends its new coordinate unless avoiding (NULL)
   // after the dissolve a relay goes on guiding its followers to its own final
   // slot; they learn of the dissolve once it is there (ControllerStep)
-  const bool guides = IsTeamLeader(params) ? !state->dissolved
+  const bool guides = LeadsTeam(*state) ? !state->dissolved
                                            : params.relays && (!state->dissolved || !params.has_individual_goal);
   if (guides && decision.move && Classify(plane, s) == Mode::kCruise && state->maneuver == Maneuver::kNone) {
     out->send = true;
@@ -687,8 +699,65 @@ void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState*
   state->best_cost = 1e300;
   state->mode = Mode::kWait;
   state->started = false;
-  (void)params;
+  state->root = params.leader < 0;
+  state->leader = params.leader;
+  state->slot_offset = params.slot_offset;
 }
+
+namespace {
+
+// The leader is silent past the timeout: it has failed. Re-attach to its own
+// leader (hole repair); a failed team leader is replaced by its lowest-id
+// follower, which every other follower of it then follows.
+void Repair(const ControllerParams& params, ControllerState* state, double now) {
+  const std::int32_t failed = state->leader;
+  std::int32_t next = -1;
+  const bool root_failed = state->leader_is_root && state->heard;
+  if (!root_failed && params.links && failed >= 0 && failed < params.count) {
+    next = params.links[failed].leader;
+  }
+  if (next < 0 && !root_failed) {
+    // the top of the plan, never heard as the team's leader: out of radio
+    // range rather than failed. Stay with it; no one is promoted on a guess.
+    state->repaired_attach = false;
+    state->heard = false;
+    state->last_heard_s = now;
+    return;
+  }
+  if (next < 0 && params.links) {
+    // the team leader failed: its lowest-id follower in the plan leads now
+    for (std::int32_t i = 0; i < params.count; ++i) {
+      if (params.links[i].leader == failed && i != failed) {
+        next = i;
+        break;
+      }
+    }
+    if (next == params.id) next = -1;  // that is this UAV: promoted
+  }
+  ++state->repairs;
+  ResetManeuver(state);
+  state->last_heard_s = now;
+  state->leader_is_root = false;
+  state->heard = false;
+  state->repaired_attach = true;
+  if (next < 0 || !params.team_slots) {
+    state->root = true;  // carry the mission on from the waypoint the team was heading for
+    state->leader = -1;
+    state->waypoint = state->waypoint < params.waypoint_count ? state->waypoint : 0;
+    state->phase = Phase::kXY;
+    state->hold_z = state->target.z;
+    state->best_cost = 1e300;
+    state->stall = 0;
+    return;
+  }
+  state->leader = next;
+  state->slot_offset = params.team_slots[params.id] - params.team_slots[next];
+  // hover until the new leader's next position: its heartbeats carry none
+  state->has_leader_position = false;
+  state->leader_sequence = 0;
+}
+
+}  // namespace
 
 void ControllerStep(const ControllerParams& params, ControllerState* state, const ControllerInput& input,
                     ControllerOutput* output) {
@@ -700,7 +769,11 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
   bool dissolve_now = false;
   for (std::int32_t i = 0; i < input.inbox_count; ++i) {
     const Message& m = input.inbox[i];
-    if (static_cast<std::int32_t>(m.sender) != params.leader || params.leader < 0) continue;
+    if (state->root || static_cast<std::int32_t>(m.sender) != state->leader) continue;
+    state->last_heard_s = input.time_s;
+    state->heard = true;
+    state->leader_is_root = (m.flags & kFlagRoot) != 0;
+    if (m.waypoint < params.waypoint_count) state->waypoint = m.waypoint;  // relayed mission progress
     if (m.kind == MessageKind::kDissolve) {
       if (!state->dissolved) {
         dissolve_now = true;
@@ -725,13 +798,26 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     goal_changed = true;
   }
 
+  // a leader silent for too long has failed: repair the tree
+  out.repaired = false;
+  // (only a leader once heard can be declared failed: one never heard is out
+  // of range or lossy, and a follower that re-attached may move up again)
+  if (!state->root && !state->dissolved && state->started && (state->heard || state->repaired_attach) &&
+      input.time_s - state->last_heard_s > params.failure_timeout_s) {
+    const std::int32_t before = state->leader;
+    Repair(params, state, input.time_s);
+    out.repaired = state->leader != before || state->root;
+  }
+
   const Perception s = Perceive(params, state, input.sensors);
   const bool at_target = input.position == state->target;
 
   if (!state->started) {
     state->started = true;
+    state->last_heard_s = input.time_s;
+    state->next_heartbeat_s = input.time_s + params.heartbeat_s;
     // a leader announces where it is so its followers have a slot from the start
-    if (IsTeamLeader(params) || params.relays) {
+    if (LeadsTeam(*state) || params.relays) {
       out.send = true;
       out.message = MakeMessage(params, state, MessageKind::kPosition, state->target);
     }
@@ -787,15 +873,28 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
   // dissolve beacon: the team leader, and every relay once it holds its final
   // slot (or leaves for its own goal), repeats the dissolve message so
   // followers behind a lost packet still learn it
-  const bool forwards = IsTeamLeader(params) || (params.relays && (state->goal_reached || params.has_individual_goal));
+  const bool forwards = LeadsTeam(*state) || (params.relays && (state->goal_reached || params.has_individual_goal));
   if (state->dissolved && forwards && input.time_s >= state->next_beacon_s && !out.send) {
     out.send = true;
     out.message = MakeMessage(params, state, MessageKind::kDissolve, state->target);
     state->next_beacon_s = input.time_s + params.dissolve_repeat_s;
   }
 
+  // heartbeat: a leader that has sent nothing for a while says it is alive
+  // (no position: its followers keep their slot, as the paper's NULL asks)
+  const bool leads = LeadsTeam(*state) || params.relays;
+  if (out.send) {
+    state->next_heartbeat_s = input.time_s + params.heartbeat_s;
+  } else if (leads && !(state->dissolved && forwards) && input.time_s >= state->next_heartbeat_s) {
+    out.send = true;
+    out.message = MakeMessage(params, state, MessageKind::kAlive, state->target);
+    state->next_heartbeat_s = input.time_s + params.heartbeat_s;
+  }
+
   out.target = state->target;
   out.speed_mps = SpeedFor(params, *state);
+  out.leader = state->root ? -1 : state->leader;
+  out.slot_offset = state->slot_offset;
   out.mode = state->mode;
   out.in_narrow = state->in_narrow;
   out.dissolved = state->dissolved;

@@ -17,12 +17,15 @@ std::uint32_t GetU32(const std::uint8_t* in) {
 
 std::size_t EncodeMessage(const Message& message, std::uint8_t* out) {
   out[0] = static_cast<std::uint8_t>(message.kind);
-  PutU32(out + 1, message.sender);
-  PutU32(out + 5, message.sequence);
+  out[1] = message.flags;
+  PutU32(out + 2, message.sender);
+  PutU32(out + 6, message.sequence);
+  out[10] = static_cast<std::uint8_t>(message.waypoint);
+  out[11] = static_cast<std::uint8_t>(message.waypoint >> 8);
   for (int i = 0; i < 3; ++i) {
     std::uint32_t bits = 0;
     std::memcpy(&bits, &message.position[i], sizeof bits);
-    PutU32(out + 9 + 4 * i, bits);
+    PutU32(out + 12 + 4 * i, bits);
   }
   return kMessageBytes;
 }
@@ -30,15 +33,18 @@ std::size_t EncodeMessage(const Message& message, std::uint8_t* out) {
 bool DecodeMessage(const std::uint8_t* in, std::size_t size, Message* message) {
   if (size != kMessageBytes) return false;
   if (in[0] != static_cast<std::uint8_t>(MessageKind::kPosition) &&
-      in[0] != static_cast<std::uint8_t>(MessageKind::kDissolve)) {
+      in[0] != static_cast<std::uint8_t>(MessageKind::kDissolve) &&
+      in[0] != static_cast<std::uint8_t>(MessageKind::kAlive)) {
     return false;
   }
   Message m;
   m.kind = static_cast<MessageKind>(in[0]);
-  m.sender = GetU32(in + 1);
-  m.sequence = GetU32(in + 5);
+  m.flags = in[1];
+  m.sender = GetU32(in + 2);
+  m.sequence = GetU32(in + 6);
+  m.waypoint = static_cast<std::uint16_t>(in[10] | (in[11] << 8));
   for (int i = 0; i < 3; ++i) {
-    const std::uint32_t bits = GetU32(in + 9 + 4 * i);
+    const std::uint32_t bits = GetU32(in + 12 + 4 * i);
     std::memcpy(&m.position[i], &bits, sizeof bits);
   }
   *message = m;

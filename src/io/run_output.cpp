@@ -115,6 +115,10 @@ nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bo
   j["messages"] = {{"sent", m.messages_sent}, {"delivered", m.messages_delivered}, {"bytes", m.message_bytes}};
   j["follower_wait_s"] = {{"mean", m.follower_wait_mean_s}, {"max", m.follower_wait_max_s}};
   j["passage"] = {{"uavs", m.passage_uavs}, {"flow_uavs_per_s", OptionalNumber(m.passage_flow_uavs_per_s)}};
+  j["faults"] = {{"uav_failures", m.uav_failures},
+                 {"repairs", m.repairs},
+                 {"readings_dropped", m.readings_dropped},
+                 {"nan_readings", m.sensor_faults}};
   j["sensor_faults"] = m.sensor_faults;
   j["wall_time_s"] = wall_time_s;
   return j;
@@ -192,10 +196,10 @@ void RunRecorder::KeepFrame(const sim::Simulation& sim) {
 void RunRecorder::Record(const sim::Simulation& sim) {
   const auto n = static_cast<std::size_t>(sim.world().count);
   const double t = sim.time();
-  const auto& links = sim.world().links;
+  const auto& leaders = sim.leaders();
   auto out = std::back_inserter(trajectory_buffer_);
   for (std::size_t i = 0; i < n; ++i) {
-    const int leader = sim.following()[i] ? links[i].leader : -1;
+    const int leader = leaders[i];
     fmt::format_to(out, "{:.4f},{},{:.5f},{:.5f},{:.5f},{},{}\n", t, i, sim.x()[i], sim.y()[i], sim.z()[i],
                    core::ModeName(sim.modes()[i]), leader);
   }

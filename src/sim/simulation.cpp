@@ -22,6 +22,8 @@ const char* EventTypeName(Event::Type type) {
     case Event::Type::kCollisionUav: return "collision_uav";
     case Event::Type::kNarrowEnter: return "narrow_enter";
     case Event::Type::kNarrowExit: return "narrow_exit";
+    case Event::Type::kFailure: return "failure";
+    case Event::Type::kRepair: return "repair";
   }
   return "mode";
 }
@@ -71,7 +73,16 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   outputs_.resize(n);
   mode_.assign(n, Mode::kWait);
   following_.assign(n, 0);
-  for (std::size_t i = 1; i < n; ++i) following_[i] = 1;
+  leader_.assign(n, -1);
+  for (std::size_t i = 1; i < n; ++i) {
+    following_[i] = 1;
+    leader_[i] = world.links[i].leader;
+  }
+  failed_.assign(n, 0);
+  landing_z_.assign(n, 0.0);
+  dropped_.assign(n, 0);
+  listener_start_.assign(n + 1, 0);
+  listener_ids_.resize(n);
   inbox_.resize(n * kInboxCapacity);
   inbox_count_.assign(n, 0);
   std::uint32_t table = 16;
@@ -91,7 +102,10 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   current_mode_.assign(n, Mode::kWait);
   mode_since_.assign(n, 0);
   controller_->Init(world_);
-  for (std::size_t i = 0; i < n; ++i) outputs_[i].target = world.starts[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    outputs_[i].target = world.starts[i];
+    outputs_[i].leader = world.links[i].leader;
+  }
   events_.reserve(64);
   // at most one transmission per sender per step, to at most two followers each
   in_flight_.reserve(n * static_cast<std::size_t>(2 * (world.latency_steps + 1)));
@@ -100,7 +114,8 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
 }
 
 bool Simulation::MissionAccomplished() const {
-  return reached_count_ == world_.count && collisions_obstacle_ == 0 && collisions_uav_ == 0;
+  // every surviving UAV at its goal, no collision
+  return reached_count_ == world_.count - failed_count_ && collisions_obstacle_ == 0 && collisions_uav_ == 0;
 }
 
 void Simulation::BuildUavGrid() {
@@ -165,6 +180,7 @@ void Simulation::Sense() {
   const double radius = world_.def.uav.radius;
   const bool see_uavs = world_.def.sensors.detect_uavs;
   const auto& boxes = world_.obstacles.boxes();
+  const FaultsDef& faults = world_.def.faults;
   pool_.For(world_.count, [&](std::int64_t begin, std::int64_t end) {
     for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
       const Vec3 p{x_[i], y_[i], z_[i]};
@@ -177,14 +193,35 @@ void Simulation::Sense() {
           if (r >= 0.0 && r < best[d]) best[d] = r;
         }
       }
-      if (see_uavs) {
+      if (see_uavs || failed_count_ > 0) {
         ForNeighbours(i, range + radius, [&](std::size_t j, double) {
+          if (!see_uavs && !failed_[j]) return;  // a fallen UAV is an obstacle like any other
           const Vec3 c{x_[j], y_[j], z_[j]};
           for (int d = 0; d < kDirCount; ++d) {
             const double r = ConeToSphere(c, radius, p, static_cast<Dir>(d), world_.cos_half, world_.sin_half);
             if (r >= 0.0 && r < best[d]) best[d] = r;
           }
         });
+      }
+      // sensor faults: a seen reading may drop out or carry Gaussian noise
+      // (counter-based draws from seed, step, UAV and sensor: thread-order free)
+      if (faults.sensor_dropout > 0.0 || faults.sensor_noise > 0.0) {
+        for (int d = 0; d < kDirCount; ++d) {
+          if (!(best[d] <= range)) continue;
+          const std::uint64_t key = static_cast<std::uint64_t>(i) * kDirCount + static_cast<std::uint64_t>(d);
+          if (faults.sensor_dropout > 0.0 &&
+              UniformFromIds(world_.def.seed, 0x5e05u, static_cast<std::uint64_t>(step_), key) < faults.sensor_dropout) {
+            best[d] = 1e300;
+            ++dropped_[i];
+            continue;
+          }
+          if (faults.sensor_noise > 0.0) {
+            const double u1 = UniformFromIds(world_.def.seed, 0x401eu, static_cast<std::uint64_t>(step_), key);
+            const double u2 = UniformFromIds(world_.def.seed, 0x401fu, static_cast<std::uint64_t>(step_), key);
+            const double gauss = std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * core::kPi * u2);
+            best[d] = std::max(0.0, best[d] + faults.sensor_noise * gauss);
+          }
+        }
       }
       std::uint8_t bits = 0;
       for (int d = 0; d < kDirCount; ++d) {
@@ -229,6 +266,38 @@ void Simulation::Think() {
     controller_->Step(world_, static_cast<std::int32_t>(begin), static_cast<std::int32_t>(end), inputs_.data(),
                       outputs_.data());
   });
+  // failed UAVs: no control, no radio; they come straight down and rest
+  for (; next_failure_ < world_.failures.size() && world_.failures[next_failure_].step <= step_; ++next_failure_) {
+    const auto i = static_cast<std::size_t>(world_.failures[next_failure_].uav);
+    if (failed_[i]) continue;
+    failed_[i] = 1;
+    ++failed_count_;
+    // rest on the highest box top under the UAV, or the floor
+    double rest = world_.def.arena.min.z;
+    for (std::int32_t id : world_.obstacles.Near({x_[i], y_[i], z_[i]})) {
+      const Box& b = world_.obstacles.boxes()[static_cast<std::size_t>(id)];
+      if (x_[i] >= b.min.x && x_[i] <= b.max.x && y_[i] >= b.min.y && y_[i] <= b.max.y && b.max.z <= z_[i]) {
+        rest = std::max(rest, b.max.z);
+      }
+    }
+    landing_z_[i] = std::min(z_[i], rest + world_.def.uav.radius);
+    events_.push_back({t, Event::Type::kFailure, static_cast<std::int32_t>(i), -1, Mode::kFailed});
+    if (goal_reached_[i]) {
+      goal_reached_[i] = 0;
+      --reached_count_;
+    }
+  }
+  if (failed_count_ > 0) {
+    for (std::size_t i = 0; i < outputs_.size(); ++i) {
+      if (!failed_[i]) continue;
+      core::ControllerOutput& out = outputs_[i];
+      out = core::ControllerOutput{};
+      out.target = {x_[i], y_[i], landing_z_[i]};
+      out.speed_mps = world_.def.uav.speed;
+      out.mode = Mode::kFailed;
+      out.dissolved = true;
+    }
+  }
 }
 
 void Simulation::Act() {
@@ -236,13 +305,27 @@ void Simulation::Act() {
   step_messages_ = 0;
   const CommsDef& comms = world_.def.comms;
   const double range2 = comms.range * comms.range;
-  for (std::size_t i = 0; i < outputs_.size(); ++i) {
+  // who listens to whom this step (a repaired tree differs from the plan): CSR by leader
+  const std::size_t n = outputs_.size();
+  std::fill(listener_start_.begin(), listener_start_.end(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t l = outputs_[i].leader;
+    if (l >= 0 && !failed_[i]) ++listener_start_[static_cast<std::size_t>(l) + 1];
+  }
+  for (std::size_t i = 1; i <= n; ++i) listener_start_[i] += listener_start_[i - 1];
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t l = outputs_[i].leader;
+    if (l >= 0 && !failed_[i]) listener_ids_[static_cast<std::size_t>(listener_start_[static_cast<std::size_t>(l)]++)] = static_cast<std::int32_t>(i);
+  }
+  for (std::size_t i = n; i > 0; --i) listener_start_[i] = listener_start_[i - 1];
+  listener_start_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) {
     const core::ControllerOutput& out = outputs_[i];
     if (!out.send) continue;
     ++messages_sent_;
     ++step_messages_;
-    for (std::int32_t s = world_.follower_start[i]; s < world_.follower_start[i + 1]; ++s) {
-      const std::int32_t f = world_.follower_ids[static_cast<std::size_t>(s)];
+    for (std::int32_t s = listener_start_[i]; s < listener_start_[i + 1]; ++s) {
+      const std::int32_t f = listener_ids_[static_cast<std::size_t>(s)];
       const auto fi = static_cast<std::size_t>(f);
       const double ex = x_[fi] - x_[i];
       const double ey = y_[fi] - y_[i];
@@ -282,7 +365,8 @@ void Simulation::Integrate() {
       }
       path_length_[i] += moved;
       mode_[i] = out.mode;
-      following_[i] = (i != 0 && !out.dissolved) ? 1 : 0;
+      following_[i] = (out.leader >= 0 && !out.dissolved) ? 1 : 0;
+      leader_[i] = following_[i] ? out.leader : -1;
     }
   });
 }
@@ -335,7 +419,7 @@ void Simulation::Observe() {
       clearance = std::min(clearance, DistanceToBox(boxes[static_cast<std::size_t>(id)], p));
     }
     min_clearance_ = std::min(min_clearance_, clearance);
-    const bool touching_now = clearance < radius;
+    const bool touching_now = clearance < radius && !failed_[i];  // a fallen UAV rests on what is below it
     if (touching_now && !touching_obstacle_[i]) {
       ++collisions_obstacle_;
       events_.push_back({t, Event::Type::kCollisionObstacle, static_cast<std::int32_t>(i), -1, mode_[i]});
@@ -343,8 +427,8 @@ void Simulation::Observe() {
     touching_obstacle_[i] = touching_now ? 1 : 0;
 
     if (following_[i]) {
-      const auto l = static_cast<std::size_t>(world_.links[i].leader);
-      const Vec3 slot = Vec3{x_[l], y_[l], z_[l]} + world_.params[i].slot_offset;
+      const auto l = static_cast<std::size_t>(leader_[i]);
+      const Vec3 slot = Vec3{x_[l], y_[l], z_[l]} + outputs_[i].slot_offset;
       const Vec3 e = p - slot;
       const double e2 = core::Dot(e, e);
       formation_sq += e2;
@@ -364,7 +448,11 @@ void Simulation::Observe() {
       narrow_last_[i] = t;
     }
 
-    if (outputs_[i].goal_reached && !goal_reached_[i]) {
+    if (outputs_[i].repaired) {
+      ++repairs_;
+      events_.push_back({t, Event::Type::kRepair, static_cast<std::int32_t>(i), outputs_[i].leader, mode_[i]});
+    }
+    if (outputs_[i].goal_reached && !goal_reached_[i] && !failed_[i]) {
       goal_reached_[i] = 1;
       ++reached_count_;
       events_.push_back({t, Event::Type::kGoalReached, static_cast<std::int32_t>(i), -1, mode_[i]});
@@ -380,10 +468,13 @@ void Simulation::Observe() {
                          current_mode_[i]});
     }
   }
-  if (!team_dissolved_ && outputs_[0].dissolved) {
-    team_dissolved_ = true;
-    time_to_goal_ = t;
-    events_.push_back({t, Event::Type::kTeamGoal, 0, -1, mode_[0]});
+  // the team goal: the team's leader (UAV 0, or the one promoted) dissolves the formation
+  for (std::size_t i = 0; i < n && !team_dissolved_; ++i) {
+    if (!failed_[i] && outputs_[i].leader < 0 && outputs_[i].dissolved) {
+      team_dissolved_ = true;
+      time_to_goal_ = t;
+      events_.push_back({t, Event::Type::kTeamGoal, static_cast<std::int32_t>(i), -1, mode_[i]});
+    }
   }
   formation_sq_sum_ += formation_sq;
   formation_samples_ += followers;
@@ -391,7 +482,7 @@ void Simulation::Observe() {
   summary_.formation_error_rms_m = followers > 0 ? std::sqrt(formation_sq / static_cast<double>(followers)) : 0.0;
   summary_.formation_error_max_m = formation_max;
   summary_.messages_sent = step_messages_;
-  if (!completion_time_ && reached_count_ == world_.count) completion_time_ = t;
+  if (!completion_time_ && reached_count_ == world_.count - failed_count_) completion_time_ = t;
 }
 
 void Simulation::Step() {
@@ -449,6 +540,9 @@ Metrics Simulation::metrics() const {
   if (m.passage_uavs >= 2 && last > first) m.passage_flow_uavs_per_s = m.passage_uavs / (last - first);
   m.sensor_faults = controller_->FaultCount();
   m.goals_reached = reached_count_;
+  m.uav_failures = failed_count_;
+  m.repairs = repairs_;
+  for (std::uint32_t d : dropped_) m.readings_dropped += d;
   return m;
 }
 

@@ -125,7 +125,16 @@ World BuildWorld(const WorldDef& def) {
     p.waypoints = w.waypoints.data();  // moving World keeps the vector's buffer
     p.waypoint_count = static_cast<std::int32_t>(w.waypoints.size());
     p.depart_time_s = i == 0 ? depart : 0.0;
+    p.links = w.links.data();  // moving World keeps the vectors' buffers
+    p.team_slots = w.slot_from_team.data();
+    p.count = w.count;
   }
+  // failures, in time order (ties by UAV id)
+  for (const UavFailure& f : def.faults.uav_failures) {
+    w.failures.push_back({static_cast<std::int64_t>(std::ceil(f.at / def.sim.dt - 1e-9)), f.uav});
+  }
+  std::sort(w.failures.begin(), w.failures.end(),
+            [](const auto& a, const auto& b) { return a.step != b.step ? a.step < b.step : a.uav < b.uav; });
   for (const IndividualGoal& g : def.mission.individual) {
     core::ControllerParams& p = w.params[static_cast<std::size_t>(g.uav)];
     p.has_individual_goal = true;

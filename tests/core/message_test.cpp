@@ -28,12 +28,14 @@ TEST(MessageWire, FitsACrazyflieRadioPacket) {
 TEST(MessageWire, RoundTripKeepsEveryField) {
   const float odd_values[] = {0.0f, -0.0f, 1.5f, -123.456f, 1e-30f, 3.0e38f, std::numeric_limits<float>::denorm_min()};
   std::uint32_t seq = 0;
-  for (MessageKind kind : {MessageKind::kPosition, MessageKind::kDissolve}) {
+  for (MessageKind kind : {MessageKind::kPosition, MessageKind::kDissolve, MessageKind::kAlive}) {
     for (float v : odd_values) {
       Message m;
       m.kind = kind;
       m.sender = 0xDEADBEEFu ^ seq;
       m.sequence = 0xFFFFFFFFu - seq++;
+      m.flags = static_cast<std::uint8_t>(seq & 1 ? kFlagRoot : 0);
+      m.waypoint = static_cast<std::uint16_t>(seq * 977);
       m.position[0] = v;
       m.position[1] = -v * 0.5f;
       m.position[2] = v + 2.0f;
@@ -45,6 +47,8 @@ TEST(MessageWire, RoundTripKeepsEveryField) {
       EXPECT_EQ(back.kind, m.kind);
       EXPECT_EQ(back.sender, m.sender);
       EXPECT_EQ(back.sequence, m.sequence);
+      EXPECT_EQ(back.flags, m.flags);
+      EXPECT_EQ(back.waypoint, m.waypoint);
       EXPECT_EQ(std::memcmp(back.position, m.position, sizeof m.position), 0) << "value " << v;
     }
   }
@@ -53,15 +57,20 @@ TEST(MessageWire, RoundTripKeepsEveryField) {
 TEST(MessageWire, IsLittleEndian) {
   Message m;
   m.kind = MessageKind::kPosition;
+  m.flags = kFlagRoot;
   m.sender = 0x04030201u;
   m.sequence = 0x0D0C0B0Au;
+  m.waypoint = 0x0302;
   std::uint8_t wire[kMaxMessageBytes] = {};
   EncodeMessage(m, wire);
-  EXPECT_EQ(wire[0], 1);
-  EXPECT_EQ(wire[1], 0x01);
-  EXPECT_EQ(wire[4], 0x04);
-  EXPECT_EQ(wire[5], 0x0A);
-  EXPECT_EQ(wire[8], 0x0D);
+  EXPECT_EQ(wire[0], 1);     // kind
+  EXPECT_EQ(wire[1], 0x01);  // flags
+  EXPECT_EQ(wire[2], 0x01);  // sender, low byte first
+  EXPECT_EQ(wire[5], 0x04);
+  EXPECT_EQ(wire[6], 0x0A);  // sequence
+  EXPECT_EQ(wire[9], 0x0D);
+  EXPECT_EQ(wire[10], 0x02);  // waypoint
+  EXPECT_EQ(wire[11], 0x03);
 }
 
 TEST(MessageWire, InvalidBytesAreRejectedAndLeaveTheMessageAlone) {

@@ -106,7 +106,7 @@ void ExpectAccomplished(const std::string& name, int uavs) {
   EXPECT_GT(m["min_separation_m"].get<double>(), 0.2) << name;  // more than two radii
   EXPECT_GE(m["min_clearance_m"].get<double>(), 0.1) << name;   // more than one radius
   EXPECT_GT(m["messages"]["sent"].get<int>(), 0) << name;
-  EXPECT_EQ(m["messages"]["bytes"].get<int>(), m["messages"]["sent"].get<int>() * 21) << name;
+  EXPECT_EQ(m["messages"]["bytes"].get<int>(), m["messages"]["sent"].get<int>() * 24) << name;
   for (const char* key : {"steps", "sim_time_s", "path_length_m", "formation_error_m", "follower_wait_s", "wall_time_s"}) {
     EXPECT_TRUE(m.contains(key)) << key;
   }

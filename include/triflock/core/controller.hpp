@@ -28,8 +28,9 @@ enum class Mode : std::uint8_t {
   kBoost = 5,        // follower catching up at boosted speed
   kLayered = 6,      // in a narrow passage, on this UAV's altitude layer
   kDone = 7,         // goal reached, holding
+  kFailed = 8,       // the UAV has failed: it lands and stays (set by the simulator)
 };
-inline constexpr int kModeCount = 8;
+inline constexpr int kModeCount = 9;
 const char* ModeName(Mode mode);
 
 // Search plane of the planner (the paper's 3D-to-two-planes split).
@@ -74,6 +75,12 @@ struct ControllerParams {
   Vec3 individual_goal;
   double depart_time_s = 0.0;            // team leader: hover until then (followers assemble)
   double dissolve_repeat_s = 1.0;        // dissolve beacon period after the team goal
+  // the formation plan (caller-owned, read only), for repairing the tree
+  const FormationLink* links = nullptr;  // count entries, links[0].leader = -1
+  const Vec3* team_slots = nullptr;      // m, every UAV's slot relative to UAV 0
+  std::int32_t count = 0;
+  double heartbeat_s = 0.5;              // a leader's alive beacon when it has sent nothing else
+  double failure_timeout_s = 3.0;        // silence after which a follower deems its leader failed
 };
 
 // EPBHA maneuver in progress.
@@ -97,6 +104,16 @@ struct ControllerState {
   bool goal_reached = false;    // this UAV's final goal (or slot after dissolve) reached
   bool in_narrow = false;       // left and right sensors both active at the last decision
   std::int32_t waypoint = 0;    // team leader: index of the current waypoint
+  // formation (starts as planned; changed by repairs)
+  bool root = false;            // this UAV leads the team (UAV 0, or promoted)
+  std::int32_t leader = -1;     // the UAV this one follows now
+  Vec3 slot_offset;             // m, the slot relative to `leader`
+  bool leader_is_root = false;  // the leader said it leads the team
+  bool heard = false;           // the leader has been heard since this UAV attached to it
+  bool repaired_attach = false; // attached by a repair: may move up again if this one is silent too
+  double last_heard_s = 0.0;    // when the leader was last heard
+  double next_heartbeat_s = 0.0;
+  std::uint32_t repairs = 0;    // times this UAV re-attached or was promoted
   // follower
   bool has_leader_position = false;
   Vec3 leader_position;         // m, last position received from the leader
@@ -153,6 +170,9 @@ struct ControllerOutput {
   bool decided = false;       // a new lattice coordinate was chosen this tick
   bool dissolved = false;     // the formation has dissolved for this UAV
   bool goal_reached = false;  // this UAV's final goal (or held slot) is reached
+  std::int32_t leader = -1;   // the UAV followed now (-1: leads the team)
+  Vec3 slot_offset;           // m, the slot relative to `leader`
+  bool repaired = false;      // re-attached or promoted this tick
 };
 
 // Sets up the state of a UAV hovering at `start`.

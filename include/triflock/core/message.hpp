@@ -13,18 +13,24 @@ namespace triflock::core {
 
 enum class MessageKind : std::uint8_t {
   kPosition = 1,  // the sender's new lattice coordinate (its followers' reference)
-  kDissolve = 2,  // the team goal is reached: the formation dissolves
+  kDissolve = 2,  // the team goal is reached: the formation dissolves (position = where it holds)
+  kAlive = 3,     // heartbeat while the sender sends nothing else (no position information)
 };
+
+// Message flags.
+inline constexpr std::uint8_t kFlagRoot = 1;  // the sender leads the whole team
 
 struct Message {
   MessageKind kind = MessageKind::kPosition;
+  std::uint8_t flags = 0;      // kFlag* bits
   std::uint32_t sender = 0;    // UAV id of the sender
   std::uint32_t sequence = 0;  // per-sender counter, to ignore stale or repeated messages
+  std::uint16_t waypoint = 0;  // index of the team's current waypoint, relayed down the tree
   float position[3] = {0, 0, 0};  // m, world frame
 };
 
 inline constexpr std::size_t kMaxMessageBytes = 30;
-inline constexpr std::size_t kMessageBytes = 1 + 4 + 4 + 3 * 4;  // kind, sender, sequence, xyz
+inline constexpr std::size_t kMessageBytes = 1 + 1 + 4 + 4 + 2 + 3 * 4;  // kind, flags, sender, sequence, waypoint, xyz
 static_assert(kMessageBytes <= kMaxMessageBytes, "a message must fit a Crazyflie radio packet");
 
 // Writes the wire form of `message` into out[0..kMessageBytes). Returns kMessageBytes.

@@ -28,6 +28,8 @@ struct Event {
     kCollisionUav,      // two UAVs touched
     kNarrowEnter,       // a UAV entered a narrow passage
     kNarrowExit,
+    kFailure,           // a UAV failed (faults.uav_failures)
+    kRepair,            // a follower re-attached to another leader, or was promoted (other = new leader)
   };
   double t = 0.0;   // s
   Type type = Type::kMode;
@@ -59,8 +61,11 @@ struct Metrics {
   double follower_wait_max_s = 0.0;
   std::optional<double> passage_flow_uavs_per_s;  // UAVs per second through narrow passages
   std::int32_t passage_uavs = 0;                  // UAVs that flew through one
-  std::uint64_t sensor_faults = 0;
+  std::uint64_t sensor_faults = 0;      // NaN readings the controllers ignored
   std::int32_t goals_reached = 0;
+  std::int32_t uav_failures = 0;        // UAVs that failed in flight
+  std::int32_t repairs = 0;             // re-attachments and promotions after failures
+  std::int64_t readings_dropped = 0;    // sensor readings lost to faults.sensor_dropout
 };
 
 // Per-step values of the swarm as a whole (timeseries.csv, report charts).
@@ -93,6 +98,8 @@ class Simulation {
   const std::vector<core::Mode>& modes() const { return mode_; }
   const std::vector<std::uint8_t>& sensor_bits() const { return sensor_bits_; }  // bit d: sensor d active
   const std::vector<std::uint8_t>& following() const { return following_; }    // 1 while in formation
+  const std::vector<std::int32_t>& leaders() const { return leader_; }         // followed UAV, -1 for none
+  const std::vector<std::uint8_t>& failed() const { return failed_; }
   const std::vector<core::SensorReadings>& readings() const { return readings_; }
 
   const StepSummary& last_summary() const { return summary_; }
@@ -124,6 +131,15 @@ class Simulation {
   std::vector<core::ControllerOutput> outputs_;
   std::vector<core::Mode> mode_;
   std::vector<std::uint8_t> following_;
+  std::vector<std::int32_t> leader_;         // current leader while following, else -1
+  std::vector<std::uint8_t> failed_;
+  std::vector<double> landing_z_;            // m, where a failed UAV comes to rest
+  std::size_t next_failure_ = 0;
+  std::vector<std::int32_t> listener_start_; // CSR of who listens to whom (count + 1)
+  std::vector<std::int32_t> listener_ids_;
+  std::int32_t failed_count_ = 0;
+  std::int32_t repairs_ = 0;
+  std::vector<std::uint32_t> dropped_;       // readings lost to dropout, per UAV
 
   // radio
   struct Pending {

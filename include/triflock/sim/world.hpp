@@ -30,6 +30,11 @@ struct World {
   std::vector<core::ControllerParams> params;   // per UAV
   std::vector<Vec3> waypoints;                  // storage behind params[i].waypoints
   ObstacleIndex obstacles;
+  struct Failure {
+    std::int64_t step;   // the first step the UAV no longer flies
+    std::int32_t uav;
+  };
+  std::vector<Failure> failures;                // faults.uav_failures in time order
   // derived constants
   double tan_half = 0.0;                        // tan(fov / 2)
   double sin_half = 0.0;
