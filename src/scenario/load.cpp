@@ -2,6 +2,7 @@
 // field lists of fields.hpp, the checks that span several keys, and the
 // expansion of shapes into boxes.
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -190,12 +191,27 @@ class Document {
 // --- text checks before YAML sees it
 
 // Rejects control characters and malformed UTF-8, which YAML does not allow
-// and yaml-cpp reports confusingly (binary files).
+// and yaml-cpp reports confusingly (binary files), and flow collections nested
+// deeper than kMaxNesting: yaml-cpp scans a flow collection to its end before
+// it reports anything, so a file of a million `[` would cost minutes and
+// gigabytes there. The nesting is counted lexically (quotes and comments
+// skipped, `[` and `{` only where a node may start); block nesting is
+// counted on yaml-cpp's events (EventCheck).
 void CheckText(std::string_view text, const std::string& file) {
+  if (text.size() > kMaxScenarioBytes) {
+    throw ScenarioError(file, 1, 1, "", fmt::format("too large: a scenario is at most {} MiB", kMaxScenarioBytes >> 20));
+  }
   int line = 1;
   int column = 1;
   bool indenting = true;  // still in the line's leading whitespace
   int tab_column = 0;     // column of a tab in it, or 0
+  // the lexical nesting count
+  int flow_depth = 0;
+  char quote = 0;         // ' or " inside a quoted scalar
+  bool escaped = false;   // after a backslash in a double-quoted scalar
+  bool comment = false;
+  bool node_start = true;   // a node may start at the next non-space character
+  bool after_space = true;  // the previous character was a space or the line start
   for (std::size_t i = 0; i < text.size();) {
     const auto byte = static_cast<unsigned char>(text[i]);
     std::size_t length = 1;
@@ -204,6 +220,10 @@ void CheckText(std::string_view text, const std::string& file) {
       column = 1;
       indenting = true;
       tab_column = 0;
+      comment = false;
+      escaped = false;
+      if (quote == 0) node_start = true;
+      after_space = true;
       ++i;
       continue;
     }
@@ -231,34 +251,104 @@ void CheckText(std::string_view text, const std::string& file) {
                             fmt::format("invalid UTF-8 byte 0x{:02x}: a scenario is UTF-8 text", byte));
       }
     }
+    // nesting
+    if (comment) {
+    } else if (quote == '"') {
+      if (escaped) {
+        escaped = false;
+      } else if (byte == '\\') {
+        escaped = true;
+      } else if (byte == '"') {
+        quote = 0;
+      }
+    } else if (quote == '\'') {
+      if (byte == '\'') {
+        if (i + 1 < text.size() && text[i + 1] == '\'') {
+          length = 2;  // '' is a quote inside the scalar
+          ++column;
+        } else {
+          quote = 0;
+        }
+      }
+    } else if (byte == ' ' || byte == '\t' || byte == '\r') {
+      after_space = true;
+      i += length;
+      ++column;
+      continue;
+    } else if (byte == '#' && after_space) {
+      comment = true;
+    } else if ((byte == '[' || byte == '{') && (node_start || flow_depth > 0)) {
+      if (++flow_depth > kMaxNesting) {
+        throw ScenarioError(file, line, column, "",
+                            fmt::format("lists and mappings nested deeper than {} levels", kMaxNesting));
+      }
+      node_start = true;
+    } else if ((byte == ']' || byte == '}') && flow_depth > 0) {
+      --flow_depth;
+      node_start = false;
+    } else if ((byte == '"' || byte == '\'') && node_start) {
+      quote = static_cast<char>(byte);
+      node_start = false;
+    } else {
+      // after `key:`, `- `, `? ` and, inside a flow collection, `,` a node may start
+      node_start = byte == ':' || byte == '-' || byte == '?' || (byte == ',' && flow_depth > 0);
+    }
+    after_space = false;
     i += length;
     ++column;
   }
 }
 
-struct AliasFound {
+// A document yaml-cpp parsed but triflock refuses, found on its events.
+struct Refused {
   YAML::Mark mark;
-  bool second_document = false;
+  std::string message;
 };
 
-// Aliases are refused: a few lines of anchors and aliases can stand for an
-// exponentially large tree ("billion laughs"). One document per file.
+// Refuses, on the parser's events and before any node is built:
+//  - aliases: a few lines of anchors and aliases can stand for an
+//    exponentially large tree ("billion laughs");
+//  - more than one document per file;
+//  - nesting deeper than kMaxNesting and more than kMaxYamlNodes nodes.
 class EventCheck : public YAML::EventHandler {
  public:
   void OnDocumentStart(const YAML::Mark& mark) override {
-    if (++documents_ > 1) throw AliasFound{mark, true};
+    if (++documents_ > 1) throw Refused{mark, "a scenario is one YAML document; remove this `---`"};
   }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { throw AliasFound{mark, false}; }
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    throw Refused{mark, "YAML aliases (*name) are not supported; write the value out"};
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    Node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Open(mark);
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Open(mark);
+  }
+  void OnMapEnd() override { --depth_; }
 
  private:
+  void Node(const YAML::Mark& mark) {
+    if (++nodes_ > kMaxYamlNodes) {
+      throw Refused{mark, fmt::format("more than {} YAML nodes; a scenario is not that large", kMaxYamlNodes)};
+    }
+  }
+  void Open(const YAML::Mark& mark) {
+    Node(mark);
+    if (++depth_ > kMaxNesting) {
+      throw Refused{mark, fmt::format("lists and mappings nested deeper than {} levels", kMaxNesting)};
+    }
+  }
+
   int documents_ = 0;
+  int depth_ = 0;
+  std::int64_t nodes_ = 0;
 };
 
 // Parses YAML text; `place` turns a 0-based mark into a location.
@@ -275,9 +365,10 @@ YAML::Node ParseYaml(const std::string& text, const Path& key, const Place& plac
     while (parser.HandleNextDocument(check)) {
     }
     return YAML::Load(text);
-  } catch (const AliasFound& found) {
-    throw error_at(found.mark, found.second_document ? "a scenario is one YAML document; remove this `---`"
-                                                     : "YAML aliases (*name) are not supported; write the value out");
+  } catch (const Refused& refused) {
+    throw error_at(refused.mark, refused.message);
+  } catch (const YAML::DeepRecursion& error) {
+    throw error_at(error.mark, fmt::format("lists and mappings nested deeper than {} levels", kMaxNesting));
   } catch (const YAML::Exception& error) {
     throw error_at(error.mark, "invalid YAML: " + error.msg);
   }
@@ -1235,14 +1326,26 @@ sim::WorldDef LoadScenarioFile(const std::filesystem::path& path, const LoadOpti
   if (std::filesystem::is_directory(path, error)) {
     throw ScenarioError(path.string(), 0, 0, "", "cannot read the file: it is a directory");
   }
+  // an oversized file is refused unread; one that does not say its size
+  // (a pipe, /dev/zero) is read only up to the limit
+  const auto size = std::filesystem::is_regular_file(path, error) ? std::filesystem::file_size(path, error) : 0;
+  if (!error && size > kMaxScenarioBytes) {
+    throw ScenarioError(path.string(), 1, 1, "",
+                        fmt::format("the file is {} bytes; a scenario is at most {} MiB", size, kMaxScenarioBytes >> 20));
+  }
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {
     throw ScenarioError(path.string(), 0, 0, "", fmt::format("cannot read the file: {}", std::strerror(errno)));
   }
-  std::ostringstream content;
-  content << stream.rdbuf();
+  std::string content;
+  content.reserve(static_cast<std::size_t>(std::min<std::uintmax_t>(size, kMaxScenarioBytes)) + 1);
+  std::vector<char> chunk(std::size_t{1} << 16);
+  while (stream && content.size() <= kMaxScenarioBytes) {
+    stream.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    content.append(chunk.data(), static_cast<std::size_t>(stream.gcount()));
+  }
   if (stream.bad()) throw ScenarioError(path.string(), 0, 0, "", "cannot read the file");
-  return LoadScenarioText(content.str(), path.string(), options);
+  return LoadScenarioText(content, path.string(), options);
 }
 
 }  // namespace triflock::scenario

@@ -66,6 +66,63 @@ TEST(ScenarioRobustness, MutatedScenariosFailCleanly) {
   EXPECT_GT(loaded, 0);  // some mutations are harmless (a comment, a space)
 }
 
+ScenarioError Rejected(const std::string& text) {
+  try {
+    LoadScenarioText(text, "limits.yaml");
+  } catch (const ScenarioError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "loaded, but must be rejected";
+  return ScenarioError("", 0, 0, "", "");
+}
+
+TEST(ScenarioRobustness, FlowNestingIsLimitedOnTheText) {
+  const std::string deep = std::string("format: triflock/1\nname: ") + std::string(200000, '[');
+  const ScenarioError error = Rejected(deep);
+  EXPECT_EQ(error.line, 2);
+  EXPECT_EQ(error.column, 7 + kMaxNesting);  // the first bracket too many
+  EXPECT_EQ(error.message, "lists and mappings nested deeper than 64 levels");
+  // at the limit (the root mapping is a level) the text passes, and fails later on the key
+  const std::size_t levels = kMaxNesting - 1;
+  const std::string ok = "format: triflock/1\nname: " + std::string(levels, '[') + std::string(levels, ']');
+  EXPECT_EQ(Rejected(ok).key, "name");
+  // brackets in quotes, comments and plain scalars do not count
+  const std::string quoted = "format: triflock/1\nname: \"" + std::string(100, '[') + "\" # " + std::string(100, '{') +
+                             "\nseed: 'it''s " + std::string(100, '[') + "'\nx: a" + std::string(100, '[') + "\n";
+  EXPECT_EQ(Rejected(quoted).key, "x");  // unknown: the text check let every line through
+}
+
+TEST(ScenarioRobustness, BlockNestingIsLimited) {
+  std::string text = "format: triflock/1\n";
+  for (int level = 0; level < 100; ++level) text += std::string(static_cast<std::size_t>(level) * 2, ' ') + "a:\n";
+  const ScenarioError error = Rejected(text);
+  EXPECT_EQ(error.message, "lists and mappings nested deeper than 64 levels");
+  EXPECT_EQ(Rejected(std::string("format: triflock/1\nx:\n  ") + [] {
+              std::string dashes;
+              for (int k = 0; k < 5000; ++k) dashes += "- ";
+              return dashes;
+            }() + "1\n")
+                .message,
+            "lists and mappings nested deeper than 64 levels");
+}
+
+TEST(ScenarioRobustness, NodeCountIsLimited) {
+  std::string text = "format: triflock/1\nobstacles: [";
+  text.reserve(static_cast<std::size_t>(kMaxYamlNodes) * 3 + 64);
+  for (std::int64_t k = 0; k < kMaxYamlNodes; ++k) text += "1, ";
+  text += "1]\n";
+  const ScenarioError error = Rejected(text);
+  EXPECT_EQ(error.line, 2);
+  EXPECT_EQ(error.message, "more than 2000000 YAML nodes; a scenario is not that large");
+}
+
+TEST(ScenarioRobustness, OversizedTextIsRefusedUnparsed) {
+  const ScenarioError error = Rejected(std::string(kMaxScenarioBytes + 1, '['));
+  EXPECT_EQ(error.line, 1);
+  EXPECT_EQ(error.column, 1);
+  EXPECT_EQ(error.message, "too large: a scenario is at most 64 MiB");
+}
+
 TEST(ScenarioRobustness, DirectoryIsNotAScenario) {
   try {
     LoadScenarioFile(std::filesystem::path(TRIFLOCK_SOURCE_DIR) / "tests");

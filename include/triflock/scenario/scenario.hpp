@@ -3,6 +3,7 @@
 // and write the fully resolved scenario back out.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -16,6 +17,14 @@
 namespace triflock::scenario {
 
 inline constexpr std::string_view kFormatVersion = "triflock/1";
+
+// Limits on the text itself, so that hostile input (a huge file, brackets
+// nested a million deep, millions of nodes) is refused before it costs time
+// or memory. Scenarios people write are a few kilobytes; a resolved scenario
+// of a 100 000-UAV lattice is about 3 MB and 600 000 nodes.
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{64} << 20;  // larger files are not read
+inline constexpr int kMaxNesting = 64;                                    // mappings and lists inside each other
+inline constexpr std::int64_t kMaxYamlNodes = 2'000'000;                  // scalars, lists and mappings
 
 // A user-input error. what() is "FILE:LINE:COLUMN: KEY: MESSAGE", e.g.
 //   table.yaml:14:9: swarm.spacing: must exceed sensors.range (0.5)
