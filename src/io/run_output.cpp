@@ -54,6 +54,7 @@ nlohmann::ordered_json EventJson(const sim::Event& e) {
   j["type"] = sim::EventTypeName(e.type);
   j["uav"] = e.uav;
   if (e.type == sim::Event::Type::kCollisionUav) j["other"] = e.other;
+  if (e.type == sim::Event::Type::kRepair) j["leader"] = e.other;  // -1: promoted to lead the team
   j["mode"] = core::ModeName(e.mode);
   return j;
 }

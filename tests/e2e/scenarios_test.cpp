@@ -286,3 +286,81 @@ TEST(Cli, SeedAndSetOverridesAreApplied) {
 }
 
 }  // namespace
+
+namespace {
+
+nlohmann::json FaultMetrics(const std::string& name) {
+  const auto m = ReadJson(Flown(name) / "metrics.json");
+  EXPECT_TRUE(m["success"].get<bool>()) << name;
+  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0) << name;
+  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0) << name;
+  return m;
+}
+
+std::vector<nlohmann::json> Events(const std::string& name) {
+  std::ifstream in(Flown(name) / "events.jsonl");
+  std::vector<nlohmann::json> events;
+  std::string line;
+  while (std::getline(in, line)) events.push_back(nlohmann::json::parse(line));
+  return events;
+}
+
+TEST(Faults, LossyRadioStillAccomplished) {
+  const auto m = FaultMetrics("lossy-radio");
+  // about 30% of receptions are lost: every transmission has one or two receivers
+  const double sent = m["messages"]["sent"].get<double>();
+  const double delivered = m["messages"]["delivered"].get<double>();
+  EXPECT_LT(delivered, 2.0 * sent * 0.85);
+  EXPECT_GT(delivered, sent * 0.5);
+}
+
+TEST(Faults, NoisySensorsStillAccomplished) {
+  const auto m = FaultMetrics("noisy-sensors");
+  EXPECT_GT(m["faults"]["readings_dropped"].get<int>(), 0);
+}
+
+TEST(Faults, FollowerFailureIsRepaired) {
+  const auto m = FaultMetrics("follower-failure");
+  EXPECT_EQ(m["faults"]["uav_failures"].get<int>(), 1);
+  EXPECT_EQ(m["goals_reached"].get<int>(), 4);  // every survivor
+  EXPECT_GE(m["faults"]["repairs"].get<int>(), 2);
+  // UAV 1's followers (3 and 4) re-attach to UAV 0, and UAV 1 ends on the floor
+  std::set<int> repaired;
+  for (const auto& e : Events("follower-failure")) {
+    if (e["type"] == "repair") repaired.insert(e["uav"].get<int>());
+  }
+  EXPECT_EQ(repaired, (std::set<int>{3, 4}));
+  const auto rows = ReadTrajectory(Flown("follower-failure") / "trajectory.csv");
+  const Row* last1 = nullptr;
+  for (const Row& r : rows) {
+    if (r.id == 1) last1 = &r;
+  }
+  ASSERT_NE(last1, nullptr);
+  EXPECT_EQ(last1->mode, "failed");
+  EXPECT_NEAR(last1->z, 0.1, 1e-6);  // resting on the floor (radius above it)
+}
+
+TEST(Faults, LeaderFailurePromotesAFollower) {
+  const auto m = FaultMetrics("leader-failure");
+  EXPECT_EQ(m["faults"]["uav_failures"].get<int>(), 1);
+  EXPECT_FALSE(m["time_to_goal_s"].is_null());
+  int team_goal_by = -1;
+  for (const auto& e : Events("leader-failure")) {
+    if (e["type"] == "team_goal") team_goal_by = e["uav"].get<int>();
+  }
+  EXPECT_EQ(team_goal_by, 1);  // UAV 1 was promoted and reached the team goal
+}
+
+TEST(Faults, SameSeedSameBytesOtherSeedOtherBytes) {
+  const fs::path a = FreshDir("faults-a");
+  const fs::path b = FreshDir("faults-b");
+  const fs::path c = FreshDir("faults-c");
+  const std::string scenario = Scenario("noisy-sensors").string();
+  ASSERT_EQ(RunCli("run " + scenario + " -o " + a.string() + " -q --set comms.loss=0.2").exit_code, 0);
+  ASSERT_EQ(RunCli("run " + scenario + " -o " + b.string() + " -q --set comms.loss=0.2").exit_code, 0);
+  RunCli("run " + scenario + " -o " + c.string() + " -q --set comms.loss=0.2 --seed 77");
+  EXPECT_EQ(ReadText(a / "trajectory.csv"), ReadText(b / "trajectory.csv"));
+  EXPECT_NE(ReadText(a / "trajectory.csv"), ReadText(c / "trajectory.csv"));
+}
+
+}  // namespace
