@@ -418,7 +418,7 @@ void Simulation::Observe() {
     for (std::int32_t id : world_.obstacles.Near(p)) {
       clearance = std::min(clearance, DistanceToBox(boxes[static_cast<std::size_t>(id)], p));
     }
-    min_clearance_ = std::min(min_clearance_, clearance);
+    if (!failed_[i]) min_clearance_ = std::min(min_clearance_, clearance);  // a fallen UAV rests on the floor
     const bool touching_now = clearance < radius && !failed_[i];  // a fallen UAV rests on what is below it
     if (touching_now && !touching_obstacle_[i]) {
       ++collisions_obstacle_;
