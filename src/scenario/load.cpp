@@ -1080,6 +1080,39 @@ struct Points {
 
 const char* ShapeName(const ParsedShape& shape) { return kShapeNames[shape.shape.index()]; }
 
+constexpr std::int32_t kQuickLatticeCheck = 1'000'000;  // UAVs; smaller swarms get the per-UAV message
+
+// The lattice of core::LatticeFormation puts UAV k of row r (row r holds r + 1
+// UAVs) at leader_start + (-r cos(theta), (r - 2k) sin(theta), 0) * spacing, so
+// its extent follows from the count alone.
+void CheckLatticeFits(const Document& doc, const sim::WorldDef& world) {
+  const std::int64_t last = world.swarm.count - 1;
+  std::int64_t rows = static_cast<std::int64_t>((std::sqrt(8.0 * static_cast<double>(last) + 1) - 1) / 2);
+  while (rows * (rows + 1) / 2 > last) --rows;
+  while ((rows + 1) * (rows + 2) / 2 <= last) ++rows;
+  const std::int64_t in_last_row = last - rows * (rows + 1) / 2;  // k of the last UAV
+  const double theta = world.swarm.half_angle_deg * core::kPi / 180.0;
+  const double back = static_cast<double>(rows) * std::cos(theta) * world.swarm.spacing;
+  const double side = std::sin(theta) * world.swarm.spacing;
+  const double left = static_cast<double>(rows) * side;
+  // the rows before the last reach -(rows - 1) * side; the last reaches (rows - 2k) * side
+  const double right = std::max(static_cast<double>(rows - 1), static_cast<double>(2 * in_last_row - rows)) * side;
+  const Vec3 at = world.swarm.leader_start;
+  const Vec3 lo{at.x - back, at.y - right, at.z};
+  const Vec3 hi{at.x, at.y + left, at.z};
+  constexpr double kSlack = 1e-6;  // m: within it, the exact check below decides
+  const double r = world.uav.radius;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (lo[axis] - world.arena.min[axis] < r - kSlack || world.arena.max[axis] - hi[axis] < r - kSlack) {
+      doc.FailAt({"swarm", "count"},
+                 fmt::format("a lattice of {} UAVs spans {} to {} from leader_start; it does not fit in the arena "
+                             "(min {}, max {}) at least uav.radius ({}) from its faces",
+                             world.swarm.count, Show(lo), Show(hi), ShowList(world.arena.min),
+                             ShowList(world.arena.max), r));
+    }
+  }
+}
+
 // Cross-key checks, the formation, starts and goals, and the obstacles.
 void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world) {
   // arena
@@ -1120,8 +1153,14 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
   if (has_goal && has_waypoints) doc.FailAt({"mission", "waypoints"}, "give either goal or waypoints, not both");
   if (!has_goal && !has_waypoints) doc.FailAt({"mission"}, "needs `goal` or `waypoints`");
 
-  // formation
+  // a huge lattice that cannot fit in the arena fails here, from its extent,
+  // before millions of slots are computed one by one (an absurd count)
   const std::int32_t count = world.swarm.count;
+  if (state.lattice && world.swarm.starts.empty() && count > kQuickLatticeCheck) {
+    CheckLatticeFits(doc, world);
+  }
+
+  // formation
   std::vector<core::FormationLink> links(static_cast<std::size_t>(count));
   if (state.lattice) {
     core::LatticeFormation(count, links.data());

@@ -123,6 +123,10 @@ class Generated {
 TEST(HostileInput, AbsurdCount) {
   const Generated file("count", std::string(kHead) + "swarm: {count: 100000000000}\nmission: {goal: [12, 0, 1.2]}\n");
   ExpectRunAndValidateReject(file.file(), file.string() + ":3:16: swarm.count: ", "count");
+  // in range, but ten million UAVs cannot fit in this arena
+  const Generated in_range("count-in-range",
+                           std::string(kHead) + "swarm: {count: 10000000}\nmission: {goal: [12, 0, 1.2]}\n");
+  ExpectRunAndValidateReject(in_range.file(), in_range.string() + ":3:16: swarm.count: ", "count-in-range");
 }
 
 TEST(HostileInput, MillionNodeAliasBomb) {

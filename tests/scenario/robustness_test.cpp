@@ -2,6 +2,9 @@
 // position: never another exception, never a crash.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -121,6 +124,53 @@ TEST(ScenarioRobustness, OversizedTextIsRefusedUnparsed) {
   EXPECT_EQ(error.line, 1);
   EXPECT_EQ(error.column, 1);
   EXPECT_EQ(error.message, "too large: a scenario is at most 64 MiB");
+}
+
+TEST(ScenarioRobustness, HugeLatticeOutsideTheArenaFailsFromItsExtent) {
+  // a count in range but absurd for the arena fails at once, at swarm.count
+  const ScenarioError error = Rejected(
+      "format: triflock/1\n"
+      "arena: {min: [-1, -1, 0], max: [20, 1, 3]}\n"
+      "swarm: {count: 10000000}\n"
+      "mission: {goal: [15, 0, 1.2]}\n");
+  EXPECT_EQ(error.key, "swarm.count");
+  EXPECT_EQ(error.line, 3);
+  EXPECT_EQ(error.column, 16);
+  // the extent is exact: an arena fitted to the slots loads; 1 mm less on any face does not
+  // (a last row of 1332 UAVs, short of the 1571 of a full one; and a full last row)
+  for (const int count : {1234567, 1571 * 1572 / 2}) {
+    SCOPED_TRACE(count);
+    const std::string head = fmt::format(
+        "format: triflock/1\n"
+        "swarm: {{count: {}, leader_start: [0.5, 0.25, 1.5], spacing: 0.8, half_angle_deg: 35}}\n"
+        "mission: {{goal: [0.5, 0.25, 1.5]}}\n",
+        count);
+    const sim::WorldDef wide =
+        LoadScenarioText(head + "arena: {min: [-2000, -2000, 0], max: [10, 2000, 3]}\n", "w.yaml");
+    sim::Vec3 lo = wide.swarm.leader_start;
+    sim::Vec3 hi = lo;
+    for (const sim::Vec3& p : StartPositions(wide)) {
+      for (int axis = 0; axis < 3; ++axis) {
+        lo[axis] = std::min(lo[axis], p[axis]);
+        hi[axis] = std::max(hi[axis], p[axis]);
+      }
+    }
+    const double margin = wide.uav.radius + 1e-9;
+    const auto arena = [&](int shrink_axis, int shrink_side) {
+      sim::Vec3 min{lo.x - margin, lo.y - margin, 0};
+      sim::Vec3 max{hi.x + margin, hi.y + margin, 3};
+      if (shrink_side < 0) min[shrink_axis] += 1e-3;
+      if (shrink_side > 0) max[shrink_axis] -= 1e-3;
+      return fmt::format("arena: {{min: [{}, {}, {}], max: [{}, {}, {}]}}\n", min.x, min.y, min.z, max.x, max.y,
+                         max.z);
+    };
+    EXPECT_EQ(LoadScenarioText(head + arena(0, 0), "fit.yaml").swarm.count, count);
+    for (int axis = 0; axis < 2; ++axis) {
+      for (int side : {-1, 1}) {
+        EXPECT_EQ(Rejected(head + arena(axis, side)).key, "swarm.count") << "axis " << axis << " side " << side;
+      }
+    }
+  }
 }
 
 TEST(ScenarioRobustness, DirectoryIsNotAScenario) {
