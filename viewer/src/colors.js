@@ -10,6 +10,7 @@ export const MODE_COLORS = {
   boost: '#00d1d1',
   layered: '#b388ff',
   done: '#f1f1f1',
+  failed: '#5c5c5c',
 };
 
 const FALLBACK = ['#a3be8c', '#d08770', '#88c0d0', '#b48ead', '#ebcb8b', '#5e81ac'];
