@@ -1284,6 +1284,18 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
   const PointGrid grid(points.all);
   const double floor_z = world.arena.min.z;
   world.obstacles.clear();
+  // far from the origin a shape's size can round away (a pillar at 1e20 m):
+  // every box must keep an extent on every axis
+  const auto check_extent = [&](const ParsedShape& parsed, const sim::Box& box) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!(box.max[axis] > box.min[axis])) {
+        doc.FailAt(Child(Item({"obstacles"}, parsed.index), ShapeName(parsed)),
+                   fmt::format("a box of this {} has no extent on {} ({} to {}): its coordinates are too large for "
+                               "its size",
+                               ShapeName(parsed), "xyz"[axis], Show(box.min), Show(box.max)));
+      }
+    }
+  };
   for (const ParsedShape& parsed : state.shapes) {
     std::vector<sim::Box> boxes;
     if (const auto* box = std::get_if<sim::Box>(&parsed.shape)) {
@@ -1301,11 +1313,13 @@ void Resolve(const Document& doc, const ParseState& state, sim::WorldDef& world)
       // a pillar that would touch a start or goal is left out, so that a
       // forest can be drawn over the flight zone
       for (const sim::Box& candidate : ForestCandidates(forest, seed, floor_z)) {
+        check_extent(parsed, candidate);
         if (grid.FirstNear(candidate, radius) < 0) world.obstacles.push_back(candidate);
       }
       continue;
     }
     for (const sim::Box& box : boxes) {
+      check_extent(parsed, box);
       const std::int64_t id = grid.FirstNear(box, radius);
       if (id >= 0) {
         const auto point = static_cast<std::size_t>(id);
