@@ -1,0 +1,6 @@
+# expect: 6:17 mission.goal
+# a number where a point belongs
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: 12}

@@ -1,0 +1,8 @@
+# expect: 8:33 obstacles[0].box.max
+# a box of zero height
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]}
+obstacles:
+  - box: {min: [4, -1, 0], max: [5, 1, 0]}

@@ -1,0 +1,6 @@
+# expect: 5:16 swarm.count
+# no UAVs
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 0}
+mission: {goal: [12, 0, 1.2]}

@@ -1,0 +1,3 @@
+# expect: 1:1
+# no document at all
+# nothing but comments

@@ -1,0 +1,9 @@
+# expect: 9:20 faults.uav_failures[0].at
+# a failure before the start
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]}
+faults:
+  uav_failures:
+    - {uav: 2, at: -1}

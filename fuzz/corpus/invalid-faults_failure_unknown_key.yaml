@@ -1,0 +1,9 @@
+# expect: 9:16 faults.uav_failures[0].time
+# at, not time
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]}
+faults:
+  uav_failures:
+    - {uav: 2, time: 6.0}

@@ -1,0 +1,8 @@
+# expect: 8:17 faults.sensor_noise
+# an infinite sensor noise
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]}
+faults:
+  sensor_noise: .inf

@@ -1,0 +1,5 @@
+# expect: 3:1 format
+# no format key
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]}

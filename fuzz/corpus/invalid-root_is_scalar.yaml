@@ -1,0 +1,3 @@
+# expect: 3:1
+# the top level is a plain scalar
+just some words

@@ -1,0 +1,7 @@
+# expect: 7:12 obstacles
+# obstacles as a mapping, not a list
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]}
+obstacles: {box: {min: [4, -1, 0], max: [5, 1, 2]}}

@@ -1,0 +1,7 @@
+# expect: 4:11 sim.dt
+# an explicit YAML tag
+format: triflock/1
+sim: {dt: !!float 0.02}
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]}

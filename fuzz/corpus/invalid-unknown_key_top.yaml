@@ -1,0 +1,7 @@
+# expect: 7:1 colour
+# an unknown top-level key
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]}
+colour: red

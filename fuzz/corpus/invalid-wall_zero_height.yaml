@@ -1,0 +1,8 @@
+# expect: 8:47 obstacles[0].wall.height
+# a wall of no height
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]}
+obstacles:
+  - wall: {from: [6, -3], to: [6, 3], height: 0}

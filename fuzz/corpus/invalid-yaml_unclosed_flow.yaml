@@ -1,0 +1,6 @@
+# expect: 7:1
+# a flow mapping that is never closed: found at the end of the file
+format: triflock/1
+arena: {min: [-5, -5, 0], max: [15, 5, 3]}
+swarm: {count: 5}
+mission: {goal: [12, 0, 1.2]
