@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Builds triflock and its test suite with AddressSanitizer and UndefinedBehaviorSanitizer (Debug) in
+# build-sanitize/ and runs every test but the browser ones; any sanitizer report fails the run.
+# Expects tools/quickstart.sh to have installed the packages (and built the report viewer); installs
+# the compiler's sanitizer runtimes (libasan, libubsan come with g++) when missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(cmake ninja-build g++ libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y "${missing[@]}"
+fi
+
+build="${SANITIZE_BUILD_DIR:-build-sanitize}"
+# vptr checks need RTTI, which the controller core is built without (-fno-rtti)
+flags="-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=all"
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DTRIFLOCK_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build"
+
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+ctest --test-dir "$build" --output-on-failure -LE browser -j "$(nproc)" --timeout 900
