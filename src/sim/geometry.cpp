@@ -9,12 +9,6 @@ using core::AxisOf;
 using core::Dir;
 using core::SignOf;
 
-Vec3 BoxGaps(const Box& box, Vec3 p) {
-  Vec3 g;
-  for (int a = 0; a < 3; ++a) g[a] = std::max({box.min[a] - p[a], 0.0, p[a] - box.max[a]});
-  return g;
-}
-
 double ConeToBox(const Box& box, Vec3 p, Dir dir, double tan_half) {
   const int k = AxisOf(dir);
   const int u = (k + 1) % 3;
@@ -79,15 +73,59 @@ double ConeToSphere(Vec3 c, double radius, Vec3 p, Dir dir, double cos_half, dou
   return s < 0.0 ? 0.0 : s;
 }
 
+void SenseArena(const ArenaDef& arena, Vec3 p, double sin_half, double best[core::kDirCount]) {
+  // the same arithmetic as ConeToArena, with each face's gap computed once
+  double side[3];
+  for (int a = 0; a < 3; ++a) {
+    const double gap = std::min(p[a] - arena.min[a], arena.max[a] - p[a]);
+    side[a] = gap <= 0.0 ? 0.0 : gap / sin_half;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const double beside = std::min(side[(k + 1) % 3], side[(k + 2) % 3]);
+    const double ahead_pos = arena.max[k] - p[k];
+    const double ahead_neg = p[k] - arena.min[k];
+    best[2 * k] = std::min(ahead_pos < 0.0 ? 0.0 : ahead_pos, beside);
+    best[2 * k + 1] = std::min(ahead_neg < 0.0 ? 0.0 : ahead_neg, beside);
+  }
+}
+
+void SenseBox(const Box& box, Vec3 p, double tan_half, double range, double best[core::kDirCount]) {
+  double g[3];
+  for (int a = 0; a < 3; ++a) g[a] = std::max({box.min[a] - p[a], 0.0, p[a] - box.max[a]});
+  // no point of the box within range: every reading of it would exceed the
+  // range (the margin covers rounding in the readings)
+  if (g[0] * g[0] + g[1] * g[1] + g[2] * g[2] > range * range * (1.0 + 1e-9)) return;
+  for (int k = 0; k < 3; ++k) {
+    const double gu = g[(k + 1) % 3];
+    const double gv = g[(k + 2) % 3];
+    const double rho = std::sqrt(gu * gu + gv * gv);
+    const double edge = rho / tan_half;
+    // the +k cone, then the -k cone; a reading is at least the axial distance
+    // to the box, so a box starting beyond the range along the axis is skipped
+    const double lo_pos = box.min[k] - p[k];
+    const double hi_pos = box.max[k] - p[k];
+    if (hi_pos >= 0.0 && lo_pos <= range) {
+      const double x = std::max({lo_pos, 0.0, edge});
+      if (x <= hi_pos) {
+        const double r = std::sqrt(x * x + rho * rho);
+        if (r < best[2 * k]) best[2 * k] = r;
+      }
+    }
+    const double lo_neg = p[k] - box.max[k];
+    const double hi_neg = p[k] - box.min[k];
+    if (hi_neg >= 0.0 && lo_neg <= range) {
+      const double x = std::max({lo_neg, 0.0, edge});
+      if (x <= hi_neg) {
+        const double r = std::sqrt(x * x + rho * rho);
+        if (r < best[2 * k + 1]) best[2 * k + 1] = r;
+      }
+    }
+  }
+}
+
 double DistanceToBox(const Box& box, Vec3 p) {
   const Vec3 g = BoxGaps(box, p);
   return std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
-}
-
-double DistanceToArenaFaces(const ArenaDef& arena, Vec3 p) {
-  double best = 1e300;
-  for (int a = 0; a < 3; ++a) best = std::min({best, p[a] - arena.min[a], arena.max[a] - p[a]});
-  return best;
 }
 
 bool Contains(const Box& box, Vec3 p) {

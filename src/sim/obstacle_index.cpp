@@ -6,12 +6,16 @@
 namespace triflock::sim {
 
 namespace {
+constexpr std::int64_t kMinCells = std::int64_t{1} << 16;  // small worlds: cells of the reach
+constexpr std::int64_t kCellsPerBox = 8;                   // large worlds: cells grow with the boxes
 constexpr std::int64_t kMaxCells = std::int64_t{1} << 22;  // bounds the index's memory
-}
+}  // namespace
 
 ObstacleIndex::ObstacleIndex(std::vector<Box> boxes, const ArenaDef& arena, double reach)
     : boxes_(std::move(boxes)), origin_(arena.min) {
   const Vec3 size = arena.max - arena.min;
+  const std::int64_t budget =
+      std::min(kMaxCells, std::max(kMinCells, kCellsPerBox * static_cast<std::int64_t>(boxes_.size())));
   // cells about the sensing reach, coarser when the arena would need too many
   cell_ = std::max(reach, 1e-3);
   for (;;) {
@@ -20,20 +24,21 @@ ObstacleIndex::ObstacleIndex(std::vector<Box> boxes, const ArenaDef& arena, doub
       dims_[a] = static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell_)));
       total *= dims_[a];
     }
-    if (total <= kMaxCells) break;
+    if (total <= budget) break;
     cell_ *= 1.25;
   }
+  inv_cell_ = 1.0 / cell_;
   const std::int64_t cells = std::int64_t{dims_[0]} * dims_[1] * dims_[2];
   start_.assign(static_cast<std::size_t>(cells) + 1, 0);
-  // two passes (count, fill) over each box's reach-expanded cell range
+  // two passes (count, fill) over each box's reach-expanded cell range; the
+  // range uses the query's own (monotone) cell function, so a point within
+  // reach of a box always falls in a cell that lists it
   auto for_cells = [&](const Box& b, auto&& fn) {
     std::int32_t lo[3];
     std::int32_t hi[3];
     for (int a = 0; a < 3; ++a) {
-      lo[a] = static_cast<std::int32_t>(std::floor((b.min[a] - reach - origin_[a]) / cell_));
-      hi[a] = static_cast<std::int32_t>(std::floor((b.max[a] + reach - origin_[a]) / cell_));
-      lo[a] = std::clamp(lo[a], 0, dims_[a] - 1);
-      hi[a] = std::clamp(hi[a], 0, dims_[a] - 1);
+      lo[a] = Index(b.min[a] - reach, a);
+      hi[a] = Index(b.max[a] + reach, a);
     }
     for (std::int32_t z = lo[2]; z <= hi[2]; ++z) {
       for (std::int32_t y = lo[1]; y <= hi[1]; ++y) {
@@ -48,23 +53,10 @@ ObstacleIndex::ObstacleIndex(std::vector<Box> boxes, const ArenaDef& arena, doub
   ids_.resize(static_cast<std::size_t>(start_.back()));
   std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
-    for_cells(boxes_[i], [&](std::int64_t c) { ids_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = static_cast<std::int32_t>(i); });
+    for_cells(boxes_[i], [&](std::int64_t c) {
+      ids_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = static_cast<std::int32_t>(i);
+    });
   }
-}
-
-std::int64_t ObstacleIndex::CellOf(Vec3 p) const {
-  std::int64_t idx[3];
-  for (int a = 0; a < 3; ++a) {
-    const double f = std::floor((p[a] - origin_[a]) / cell_);
-    idx[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::clamp(f, -1.0, 1e9)), 0, dims_[a] - 1);
-  }
-  return (idx[2] * dims_[1] + idx[1]) * dims_[0] + idx[0];
-}
-
-std::span<const std::int32_t> ObstacleIndex::Near(Vec3 p) const {
-  if (start_.empty()) return {};
-  const auto c = static_cast<std::size_t>(CellOf(p));
-  return {ids_.data() + start_[c], static_cast<std::size_t>(start_[c + 1] - start_[c])};
 }
 
 }  // namespace triflock::sim

@@ -2,11 +2,21 @@
 
 #include <algorithm>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define TRIFLOCK_PAUSE() _mm_pause()
+#else
+#define TRIFLOCK_PAUSE() std::this_thread::yield()
+#endif
+
 namespace triflock::sim {
 
 namespace {
-constexpr std::int64_t kMinPerThread = 256;  // below this, threading costs more than it saves
-}
+// A simulation step runs a few parallel loops back to back: workers spin this
+// many pause instructions (tens of microseconds) for the next one before they
+// sleep, so a loop does not pay a futex wake-up per thread.
+constexpr int kSpinIterations = 20000;
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -14,61 +24,59 @@ ThreadPool::ThreadPool(int threads) {
 }
 
 ThreadPool::~ThreadPool() {
-  {
-    std::lock_guard lock(mutex_);
-    stop_ = true;
-  }
-  wake_.notify_all();
+  stop_.store(true, std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_release);
+  generation_.notify_all();
   for (auto& t : workers_) t.join();
 }
 
-void ThreadPool::Run(std::int64_t n, Job job, void* context) {
-  const int threads = size();
-  if (threads == 1 || n < kMinPerThread * 2) {
-    if (n > 0) job(context, 0, n);
+void ThreadPool::Run(std::int64_t n, std::int64_t min_per_thread, Job job, void* context) {
+  const int chunks = ChunksFor(n, min_per_thread);
+  if (chunks == 1) {
+    if (n > 0) job(context, 0, n, 0);
     return;
   }
-  {
-    std::lock_guard lock(mutex_);
-    job_ = job;
-    context_ = context;
-    n_ = n;
-    pending_ = threads - 1;
-    ++generation_;
-  }
-  wake_.notify_all();
+  job_ = job;
+  context_ = context;
+  n_ = n;
+  chunks_ = chunks;
+  pending_.store(chunks - 1, std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_release);
+  generation_.notify_all();
   // the calling thread takes chunk 0
-  const std::int64_t chunk = (n + threads - 1) / threads;
-  job(context, 0, std::min(n, chunk));
-  std::unique_lock lock(mutex_);
-  done_.wait(lock, [this] { return pending_ == 0; });
-  job_ = nullptr;
-  context_ = nullptr;
+  const std::int64_t chunk = (n + chunks - 1) / chunks;
+  job(context, 0, std::min(n, chunk), 0);
+  for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin) {
+    if (spin < kSpinIterations) {
+      TRIFLOCK_PAUSE();
+    } else {
+      const int left = pending_.load(std::memory_order_acquire);
+      if (left != 0) pending_.wait(left, std::memory_order_acquire);
+    }
+  }
 }
 
 void ThreadPool::Work(int index) {
   std::uint64_t seen = 0;
   for (;;) {
-    Job job;
-    void* context;
-    std::int64_t n;
-    {
-      std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      job = job_;
-      context = context_;
-      n = n_;
+    std::uint64_t now = generation_.load(std::memory_order_acquire);
+    for (int spin = 0; now == seen; ++spin) {
+      if (spin < kSpinIterations) {
+        TRIFLOCK_PAUSE();
+      } else {
+        generation_.wait(seen, std::memory_order_acquire);
+      }
+      now = generation_.load(std::memory_order_acquire);
     }
-    const std::int64_t chunk = (n + size() - 1) / size();
+    seen = now;
+    if (stop_.load(std::memory_order_relaxed)) return;
+    const std::int64_t n = n_;
+    const int chunks = chunks_;
+    const std::int64_t chunk = (n + chunks - 1) / chunks;
     const std::int64_t begin = std::min(n, chunk * index);
     const std::int64_t end = std::min(n, begin + chunk);
-    if (begin < end) job(context, begin, end);
-    {
-      std::lock_guard lock(mutex_);
-      if (--pending_ == 0) done_.notify_one();
-    }
+    if (index < chunks && begin < end) job_(context_, begin, end, index);
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
   }
 }
 

@@ -1,8 +1,11 @@
 #include "triflock/sim/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "triflock/sim/geometry.hpp"
 
@@ -37,14 +40,34 @@ std::uint64_t SplitMix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-std::uint32_t CellHash(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
-  const std::uint64_t h = SplitMix(static_cast<std::uint64_t>(ix) * 0x9E3779B185EBCA87ULL ^
-                                   static_cast<std::uint64_t>(iy) * 0xC2B2AE3D27D4EB4FULL ^
-                                   static_cast<std::uint64_t>(iz) * 0x165667B19E3779F9ULL);
-  return static_cast<std::uint32_t>(h);
-}
-
 constexpr int kModeDebounceSteps = 10;  // a mode must hold this long to be an event
+
+// UAVs sensed, controlled and integrated together: the block's controller
+// inputs and outputs stay in the core's caches between the three passes
+constexpr std::size_t kBlock = 256;
+// UAVs whose formation errors are summed together: fixed blocks make the sum
+// the same for any number of threads (one block below this many UAVs)
+constexpr std::size_t kObserveBlock = 512;
+// the UAV grid has at most max(this, 2 count) cells
+constexpr std::int64_t kMinUavCells = 1024;
+
+// flags_: what the last controller output said
+constexpr std::uint8_t kFlagNarrow = 1;
+constexpr std::uint8_t kFlagGoal = 2;
+constexpr std::uint8_t kFlagDissolved = 4;
+constexpr std::uint8_t kFlagRepaired = 8;
+// failed_: failed at an earlier step, or failing at this one
+constexpr std::uint8_t kFailed = 1;
+constexpr std::uint8_t kFailing = 2;
+// observed_: what the metrics have already seen
+constexpr std::uint8_t kSeenNarrow = 1;
+constexpr std::uint8_t kSeenGoal = 2;
+// near_static_: an arena face or a box within sensing range
+constexpr std::uint8_t kNearFace = 1;
+constexpr std::uint8_t kNearBox = 2;
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point from, Clock::time_point to) { return std::chrono::duration<double>(to - from).count(); }
 
 }  // namespace
 
@@ -56,9 +79,36 @@ double UniformFromIds(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std:
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
+
+// What one thread keeps for itself: its block's controller inputs and outputs,
+// and its share of a step's results, merged in thread (= UAV id) order.
+struct alignas(64) Simulation::ThreadScratch {
+  std::vector<core::ControllerInput> inputs;    // kBlock
+  std::vector<core::ControllerOutput> outputs;  // kBlock
+  std::vector<Event> events;                    // per-UAV events of this thread's UAVs, in id order
+  std::vector<Event> team_events;
+  std::vector<std::uint64_t> touching;
+  PhaseSeconds seconds;                         // since the start
+  std::int64_t sent = 0;
+  std::int64_t delivered = 0;
+  std::int64_t collisions_obstacle = 0;
+  std::int64_t followers = 0;
+  std::int32_t reached = 0;
+  std::int32_t repairs = 0;
+  std::int64_t dropped = 0;                     // readings lost to faults.sensor_dropout
+  double min_sep2 = 0.0;
+  double min_clearance = 0.0;  // m, to the arena's faces
+  double min_box_d2 = 0.0;     // m^2, to the boxes
+  double formation_max2 = 0.0; // m^2
+};
+
 Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmController> controller)
     : world_(world), pool_(threads), controller_(std::move(controller)) {
   const auto n = static_cast<std::size_t>(world.count);
+  // steps are counted in 32 bits per UAV (scenario format 1 allows 1e9)
+  if (world.max_steps > std::numeric_limits<std::int32_t>::max()) {
+    throw std::invalid_argument("sim.max_time / sim.dt: at most 2^31 - 1 steps");
+  }
   x_.resize(n);
   y_.resize(n);
   z_.resize(n);
@@ -67,211 +117,121 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
     y_[i] = world.starts[i].y;
     z_[i] = world.starts[i].z;
   }
-  readings_.resize(n);
+  next_x_.resize(n);
+  next_y_.resize(n);
+  next_z_.resize(n);
+  if (world.sensor_period_steps > 1) held_.resize(n);
   sensor_bits_.assign(n, 0);
-  inputs_.resize(n);
-  outputs_.resize(n);
   mode_.assign(n, Mode::kWait);
   following_.assign(n, 0);
-  leader_.assign(n, -1);
-  for (std::size_t i = 1; i < n; ++i) {
-    following_[i] = 1;
-    leader_[i] = world.links[i].leader;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (world.links[i].leader >= 0) {
+      following_[i] = 1;
+      ++follower_count_;
+    }
+  }
+  flags_.assign(n, 0);
+  leader_.resize(n);
+  slot_offset_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::FormationLink link = world.links[i];
+    leader_[i] = link.leader;
+    slot_offset_[i] = link.leader < 0 ? Vec3{} : world.slot_offset_of_side[static_cast<int>(link.side)];
   }
   failed_.assign(n, 0);
-  landing_z_.assign(n, 0.0);
-  dropped_.assign(n, 0);
-  listener_start_.assign(n + 1, 0);
-  listener_ids_.resize(n);
-  inbox_.resize(n * kInboxCapacity);
-  inbox_count_.assign(n, 0);
-  std::uint32_t table = 16;
-  while (table < 2 * n) table <<= 1;
-  grid_mask_ = table - 1;
-  grid_start_.assign(table + 1, 0);
+  if (!world.failures.empty()) landing_z_.assign(n, 0.0);
+  failing_now_.reserve(world.failures.size());
+  team_at_goal_.assign(static_cast<std::size_t>(world.team_count()), 0);
+  scratch_.resize(static_cast<std::size_t>(pool_.size()));
+  for (ThreadScratch& s : scratch_) {
+    s.inputs.resize(kBlock);
+    s.outputs.resize(kBlock);
+    s.events.reserve(64);
+    s.team_events.reserve(8);
+    s.touching.reserve(64);
+  }
+
+  const auto latency = static_cast<std::size_t>(world.latency_steps);
+  sending_.assign(n, 0);
+  outbox_.resize(n);
+  mailbox_.resize(latency * n);
+  mail_full_.assign(latency * n, 0);
+
+  // UAV grid: cells of at least the separation distance, fewer than
+  // max(kMinUavCells, 2 count) over the arena; an axis shorter than two cells
+  // (the height of a flat arena) is not divided
+  grid_origin_ = world.def.arena.min;
+  const Vec3 size = world.def.arena.max - world.def.arena.min;
+  const std::int64_t budget = std::max(kMinUavCells, static_cast<std::int64_t>(n));
+  const double min_cell = world.uav_cell_m * (1.0 + 1e-6);  // pairs within it are in adjacent cells
+  bool whole[3] = {false, false, false};
+  double cell = min_cell;
+  for (int pass = 0; pass < 3; ++pass) {
+    double volume = 1.0;
+    int divided = 0;
+    for (int a = 0; a < 3; ++a) {
+      if (whole[a]) continue;
+      volume *= std::max(size[a], 1e-3);
+      ++divided;
+    }
+    cell = divided == 0 ? min_cell
+                        : std::max(min_cell, std::pow(volume / static_cast<double>(budget), 1.0 / divided));
+    bool changed = false;
+    for (int a = 0; a < 3; ++a) {
+      if (!whole[a] && size[a] < 2.0 * cell) whole[a] = changed = true;
+    }
+    if (!changed) break;
+  }
+  for (;;) {
+    std::int64_t total = 1;
+    for (int a = 0; a < 3; ++a) {
+      grid_dims_[a] = whole[a] ? 1 : static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell)));
+      total *= grid_dims_[a];
+    }
+    if (total <= budget) break;
+    cell *= 1.1;
+  }
+  for (int a = 0; a < 3; ++a) grid_inv_cell_[a] = whole[a] ? 0.0 : 1.0 / cell;
+  grid_start_.assign(static_cast<std::size_t>(grid_dims_[0]) * static_cast<std::size_t>(grid_dims_[1]) *
+                         static_cast<std::size_t>(grid_dims_[2]) + 1,
+                     0);
   grid_ids_.resize(n);
-  grid_bucket_.resize(n);
+  near_static_.assign(n, kNearFace | kNearBox);  // the first step senses everything
+  near_uav_.assign(n, 1);
+
   path_length_.assign(n, 0.0);
   wait_time_.assign(n, 0.0);
   touching_obstacle_.assign(n, 0);
-  narrow_first_.assign(n, -1.0);
-  narrow_last_.assign(n, -1.0);
-  in_narrow_.assign(n, 0);
-  goal_reached_.assign(n, 0);
+  narrow_first_.assign(n, -1);
+  narrow_last_.assign(n, -1);
+  observed_.assign(n, 0);
   reported_mode_.assign(n, Mode::kWait);
   current_mode_.assign(n, Mode::kWait);
   mode_since_.assign(n, 0);
+  formation_block_sq_.assign((n + kObserveBlock - 1) / kObserveBlock, 0.0);
   controller_->Init(world_);
-  for (std::size_t i = 0; i < n; ++i) {
-    outputs_[i].target = world.starts[i];
-    outputs_[i].leader = world.links[i].leader;
-  }
   events_.reserve(64);
-  // at most one transmission per sender per step, to at most two followers each
-  in_flight_.reserve(n * static_cast<std::size_t>(2 * (world.latency_steps + 1)));
   touching_now_.reserve(64);
   touching_pairs_.reserve(64);
 }
+
+Simulation::~Simulation() = default;
 
 bool Simulation::MissionAccomplished() const {
   // every surviving UAV at its goal, no collision
   return reached_count_ == world_.count - failed_count_ && collisions_obstacle_ == 0 && collisions_uav_ == 0;
 }
 
-void Simulation::BuildUavGrid() {
-  // counting sort of UAV ids into hash buckets of cubic cells (ids stay in order)
-  const auto n = static_cast<std::size_t>(world_.count);
-  const double inv = 1.0 / world_.uav_cell_m;
-  const Vec3 o = world_.def.arena.min;
-  std::fill(grid_start_.begin(), grid_start_.end(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto ix = static_cast<std::int64_t>(std::floor((x_[i] - o.x) * inv));
-    const auto iy = static_cast<std::int64_t>(std::floor((y_[i] - o.y) * inv));
-    const auto iz = static_cast<std::int64_t>(std::floor((z_[i] - o.z) * inv));
-    grid_bucket_[i] = CellHash(ix, iy, iz) & grid_mask_;
-    ++grid_start_[grid_bucket_[i] + 1];
-  }
-  for (std::size_t b = 1; b < grid_start_.size(); ++b) grid_start_[b] += grid_start_[b - 1];
-  // fill with a running cursor per bucket (reuses the start array shifted by one)
-  std::vector<std::int32_t>& cursor = grid_start_;
-  for (std::size_t i = 0; i < n; ++i) grid_ids_[static_cast<std::size_t>(cursor[grid_bucket_[i]]++)] = static_cast<std::int32_t>(i);
-  // cursor[b] now equals the old start[b + 1]: shift back
-  for (std::size_t b = grid_start_.size() - 1; b > 0; --b) grid_start_[b] = grid_start_[b - 1];
-  grid_start_[0] = 0;
-}
-
-template <class Fn>
-void Simulation::ForNeighbours(std::size_t i, double radius, Fn&& fn) const {
-  // every UAV j != i whose centre is within `radius` (<= uav_cell_m) of UAV i
-  const double inv = 1.0 / world_.uav_cell_m;
-  const Vec3 o = world_.def.arena.min;
-  const auto ix = static_cast<std::int64_t>(std::floor((x_[i] - o.x) * inv));
-  const auto iy = static_cast<std::int64_t>(std::floor((y_[i] - o.y) * inv));
-  const auto iz = static_cast<std::int64_t>(std::floor((z_[i] - o.z) * inv));
-  std::uint32_t seen[27];
-  int seen_count = 0;
-  const double r2 = radius * radius;
-  for (int dz = -1; dz <= 1; ++dz) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const std::uint32_t b = CellHash(ix + dx, iy + dy, iz + dz) & grid_mask_;
-        bool dup = false;
-        for (int k = 0; k < seen_count; ++k) dup = dup || seen[k] == b;
-        if (dup) continue;
-        seen[seen_count++] = b;
-        for (std::int32_t s = grid_start_[b]; s < grid_start_[b + 1]; ++s) {
-          const auto j = static_cast<std::size_t>(grid_ids_[static_cast<std::size_t>(s)]);
-          if (j == i) continue;
-          const double ex = x_[j] - x_[i];
-          const double ey = y_[j] - y_[i];
-          const double ez = z_[j] - z_[i];
-          const double d2 = ex * ex + ey * ey + ez * ez;
-          if (d2 <= r2) fn(j, d2);
-        }
-      }
-    }
-  }
-}
-
-void Simulation::Sense() {
-  // sensors sample at their own rate; between samples the last reading holds
-  if (step_ % world_.sensor_period_steps != 0) return;
-  const double range = world_.def.sensors.range;
-  const double radius = world_.def.uav.radius;
-  const bool see_uavs = world_.def.sensors.detect_uavs;
-  const auto& boxes = world_.obstacles.boxes();
-  const FaultsDef& faults = world_.def.faults;
-  pool_.For(world_.count, [&](std::int64_t begin, std::int64_t end) {
-    for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
-      const Vec3 p{x_[i], y_[i], z_[i]};
-      double best[kDirCount];
-      for (int d = 0; d < kDirCount; ++d) best[d] = ConeToArena(world_.def.arena, p, static_cast<Dir>(d), world_.sin_half);
-      for (std::int32_t id : world_.obstacles.Near(p)) {
-        const Box& b = boxes[static_cast<std::size_t>(id)];
-        for (int d = 0; d < kDirCount; ++d) {
-          const double r = ConeToBox(b, p, static_cast<Dir>(d), world_.tan_half);
-          if (r >= 0.0 && r < best[d]) best[d] = r;
-        }
-      }
-      if (see_uavs || failed_count_ > 0) {
-        ForNeighbours(i, range + radius, [&](std::size_t j, double) {
-          if (!see_uavs && !failed_[j]) return;  // a fallen UAV is an obstacle like any other
-          const Vec3 c{x_[j], y_[j], z_[j]};
-          for (int d = 0; d < kDirCount; ++d) {
-            const double r = ConeToSphere(c, radius, p, static_cast<Dir>(d), world_.cos_half, world_.sin_half);
-            if (r >= 0.0 && r < best[d]) best[d] = r;
-          }
-        });
-      }
-      // sensor faults: a seen reading may drop out or carry Gaussian noise
-      // (counter-based draws from seed, step, UAV and sensor: thread-order free)
-      if (faults.sensor_dropout > 0.0 || faults.sensor_noise > 0.0) {
-        for (int d = 0; d < kDirCount; ++d) {
-          if (!(best[d] <= range)) continue;
-          const std::uint64_t key = static_cast<std::uint64_t>(i) * kDirCount + static_cast<std::uint64_t>(d);
-          if (faults.sensor_dropout > 0.0 &&
-              UniformFromIds(world_.def.seed, 0x5e05u, static_cast<std::uint64_t>(step_), key) < faults.sensor_dropout) {
-            best[d] = 1e300;
-            ++dropped_[i];
-            continue;
-          }
-          if (faults.sensor_noise > 0.0) {
-            const double u1 = UniformFromIds(world_.def.seed, 0x401eu, static_cast<std::uint64_t>(step_), key);
-            const double u2 = UniformFromIds(world_.def.seed, 0x401fu, static_cast<std::uint64_t>(step_), key);
-            const double gauss = std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * core::kPi * u2);
-            best[d] = std::max(0.0, best[d] + faults.sensor_noise * gauss);
-          }
-        }
-      }
-      std::uint8_t bits = 0;
-      for (int d = 0; d < kDirCount; ++d) {
-        const bool active = best[d] <= range;
-        readings_[i].range_m[d] = active ? best[d] : core::kNoReading;
-        if (active) bits = static_cast<std::uint8_t>(bits | (1u << d));
-      }
-      sensor_bits_[i] = bits;
-    }
-  });
-}
-
-void Simulation::Think() {
-  // deliver the messages due now
-  std::fill(inbox_count_.begin(), inbox_count_.end(), 0);
-  while (in_flight_head_ < in_flight_.size() && in_flight_[in_flight_head_].deliver_step <= step_) {
-    const Pending& p = in_flight_[in_flight_head_];
-    const auto r = static_cast<std::size_t>(p.receiver);
-    if (inbox_count_[r] < kInboxCapacity) {
-      inbox_[r * kInboxCapacity + inbox_count_[r]++] = p.message;
-      ++messages_delivered_;
-    } else {
-      ++inbox_overflow_;
-    }
-    ++in_flight_head_;
-  }
-  // drop the delivered prefix in place once it is most of the buffer (no allocation)
-  if (in_flight_head_ > 0 && in_flight_head_ * 2 >= in_flight_.size()) {
-    in_flight_.erase(in_flight_.begin(), in_flight_.begin() + static_cast<std::ptrdiff_t>(in_flight_head_));
-    in_flight_head_ = 0;
-  }
+void Simulation::StartFailures() {
+  // UAVs failing at this step: their controllers still tick, but from now on
+  // they neither fly nor talk; they come straight down and rest
+  failing_now_.clear();
   const double t = time();
-  for (std::size_t i = 0; i < inputs_.size(); ++i) {
-    core::ControllerInput& in = inputs_[i];
-    in.time_s = t;
-    in.position = {x_[i], y_[i], z_[i]};
-    in.sensors = readings_[i];
-    in.inbox = inbox_.data() + i * kInboxCapacity;
-    in.inbox_count = inbox_count_[i];
-  }
-  pool_.For(world_.count, [&](std::int64_t begin, std::int64_t end) {
-    controller_->Step(world_, static_cast<std::int32_t>(begin), static_cast<std::int32_t>(end), inputs_.data(),
-                      outputs_.data());
-  });
-  // failed UAVs: no control, no radio; they come straight down and rest
   for (; next_failure_ < world_.failures.size() && world_.failures[next_failure_].step <= step_; ++next_failure_) {
     const auto i = static_cast<std::size_t>(world_.failures[next_failure_].uav);
     if (failed_[i]) continue;
-    failed_[i] = 1;
-    ++failed_count_;
+    failed_[i] = kFailing;
+    failing_now_.push_back(static_cast<std::int32_t>(i));
     // rest on the highest box top under the UAV, or the floor
     double rest = world_.def.arena.min.z;
     for (std::int32_t id : world_.obstacles.Near({x_[i], y_[i], z_[i]})) {
@@ -282,92 +242,376 @@ void Simulation::Think() {
     }
     landing_z_[i] = std::min(z_[i], rest + world_.def.uav.radius);
     events_.push_back({t, Event::Type::kFailure, static_cast<std::int32_t>(i), -1, Mode::kFailed});
-    if (goal_reached_[i]) {
-      goal_reached_[i] = 0;
+    if (observed_[i] & kSeenGoal) {
+      observed_[i] = static_cast<std::uint8_t>(observed_[i] & ~kSeenGoal);
       --reached_count_;
     }
   }
-  if (failed_count_ > 0) {
-    for (std::size_t i = 0; i < outputs_.size(); ++i) {
-      if (!failed_[i]) continue;
-      core::ControllerOutput& out = outputs_[i];
-      out = core::ControllerOutput{};
-      out.target = {x_[i], y_[i], landing_z_[i]};
-      out.speed_mps = world_.def.uav.speed;
-      out.mode = Mode::kFailed;
-      out.dissolved = true;
+}
+
+namespace {
+
+// cell index along one axis of a grid, clamped into it (monotone in v)
+inline std::int32_t GridIndex(double v, double origin, double inv_cell, std::int32_t dims) {
+  const double f = (v - origin) * inv_cell;
+  if (!(f >= 0.0)) return 0;
+  if (f >= static_cast<double>(dims - 1)) return dims - 1;
+  return static_cast<std::int32_t>(f);
+}
+
+}  // namespace
+
+void Simulation::BuildUavGrid() {
+  // counting sort of UAV ids into row-major cells (ids ascending in a cell):
+  // counts, inclusive prefix sums (= ends), then a reverse scatter that leaves
+  // each cell's start behind
+  const auto n = static_cast<std::size_t>(world_.count);
+  std::int32_t* start = grid_start_.data();
+  const std::size_t cells = grid_start_.size() - 1;
+  std::fill(start, start + cells, 0);
+  const auto dx = static_cast<std::uint32_t>(grid_dims_[0]);
+  const auto dy = static_cast<std::uint32_t>(grid_dims_[1]);
+  auto cell_of = [&](std::size_t i) {
+    const auto cx = static_cast<std::uint32_t>(GridIndex(x_[i], grid_origin_.x, grid_inv_cell_[0], grid_dims_[0]));
+    const auto cy = static_cast<std::uint32_t>(GridIndex(y_[i], grid_origin_.y, grid_inv_cell_[1], grid_dims_[1]));
+    const auto cz = static_cast<std::uint32_t>(GridIndex(z_[i], grid_origin_.z, grid_inv_cell_[2], grid_dims_[2]));
+    return (cz * dy + cy) * dx + cx;
+  };
+  for (std::size_t i = 0; i < n; ++i) ++start[cell_of(i)];
+  std::int32_t sum = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    sum += start[c];
+    start[c] = sum;
+  }
+  start[cells] = sum;
+  for (std::size_t i = n; i-- > 0;) grid_ids_[static_cast<std::size_t>(--start[cell_of(i)])] = static_cast<std::int32_t>(i);
+}
+
+template <class Fn>
+void Simulation::ForNeighbours(std::size_t i, double radius, Fn&& fn) const {
+  // every UAV j != i whose centre is within `radius` of UAV i: the cells that
+  // the query's box overlaps (padded against rounding), one run of cells per row
+  const double px = x_[i];
+  const double py = y_[i];
+  const double pz = z_[i];
+  const double pad = radius * (1.0 + 1e-9) + 1e-9;
+  const std::int32_t x0 = GridIndex(px - pad, grid_origin_.x, grid_inv_cell_[0], grid_dims_[0]);
+  const std::int32_t x1 = GridIndex(px + pad, grid_origin_.x, grid_inv_cell_[0], grid_dims_[0]);
+  const std::int32_t y0 = GridIndex(py - pad, grid_origin_.y, grid_inv_cell_[1], grid_dims_[1]);
+  const std::int32_t y1 = GridIndex(py + pad, grid_origin_.y, grid_inv_cell_[1], grid_dims_[1]);
+  const std::int32_t z0 = GridIndex(pz - pad, grid_origin_.z, grid_inv_cell_[2], grid_dims_[2]);
+  const std::int32_t z1 = GridIndex(pz + pad, grid_origin_.z, grid_inv_cell_[2], grid_dims_[2]);
+  const double r2 = radius * radius;
+  const std::int32_t* ids = grid_ids_.data();
+  for (std::int32_t cz = z0; cz <= z1; ++cz) {
+    for (std::int32_t cy = y0; cy <= y1; ++cy) {
+      const auto row = (static_cast<std::size_t>(cz) * static_cast<std::size_t>(grid_dims_[1]) +
+                        static_cast<std::size_t>(cy)) * static_cast<std::size_t>(grid_dims_[0]);
+      const std::int32_t s1 = grid_start_[row + static_cast<std::size_t>(x1) + 1];
+      for (std::int32_t s = grid_start_[row + static_cast<std::size_t>(x0)]; s < s1; ++s) {
+        const auto j = static_cast<std::size_t>(ids[s]);
+        if (j == i) continue;
+        const double ex = x_[j] - px;
+        const double ey = y_[j] - py;
+        const double ez = z_[j] - pz;
+        const double d2 = ex * ex + ey * ey + ez * ez;
+        if (d2 <= r2) fn(j, d2);
+      }
     }
   }
 }
 
-void Simulation::Act() {
-  // radio: one-way broadcasts to the sender's followers, in sender id order
-  step_messages_ = 0;
+void Simulation::SenseBlock(std::size_t begin, std::size_t end, core::ControllerInput* inputs, std::int64_t* dropped) {
+  const FaultsDef& faults = world_.def.faults;
+  const double range = world_.def.sensors.range;
+  const double radius = world_.def.uav.radius;
+  const bool see_uavs = world_.def.sensors.detect_uavs;
+  const Box* boxes = world_.obstacles.boxes().data();
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3 p{x_[i], y_[i], z_[i]};
+    double best[kDirCount];
+    const std::uint8_t near = near_static_[i];
+    if (near & kNearFace) {
+      SenseArena(world_.def.arena, p, world_.sin_half, best);
+    } else {
+      for (double& b : best) b = std::numeric_limits<double>::infinity();
+    }
+    if (near & kNearBox) {
+      for (std::int32_t id : world_.obstacles.Near(p)) {
+        SenseBox(boxes[static_cast<std::size_t>(id)], p, world_.tan_half, range, best);
+      }
+    }
+    if ((see_uavs || failed_count_ > 0) && near_uav_[i]) {
+      ForNeighbours(i, range + radius, [&](std::size_t j, double) {
+        if (!see_uavs && failed_[j] != kFailed) return;  // a fallen UAV is an obstacle like any other
+        const Vec3 c{x_[j], y_[j], z_[j]};
+        for (int d = 0; d < kDirCount; ++d) {
+          const double r = ConeToSphere(c, radius, p, static_cast<Dir>(d), world_.cos_half, world_.sin_half);
+          if (r >= 0.0 && r < best[d]) best[d] = r;
+        }
+      });
+    }
+    // sensor faults: a seen reading may drop out or carry Gaussian noise
+    // (counter-based draws from seed, step, UAV and sensor: thread-order free)
+    if (faults.sensor_dropout > 0.0 || faults.sensor_noise > 0.0) {
+      for (int d = 0; d < kDirCount; ++d) {
+        if (!(best[d] <= range)) continue;
+        const std::uint64_t key = static_cast<std::uint64_t>(i) * kDirCount + static_cast<std::uint64_t>(d);
+        if (faults.sensor_dropout > 0.0 &&
+            UniformFromIds(world_.def.seed, 0x5e05u, static_cast<std::uint64_t>(step_), key) < faults.sensor_dropout) {
+          best[d] = 1e300;
+          ++*dropped;
+          continue;
+        }
+        if (faults.sensor_noise > 0.0) {
+          const double u1 = UniformFromIds(world_.def.seed, 0x401eu, static_cast<std::uint64_t>(step_), key);
+          const double u2 = UniformFromIds(world_.def.seed, 0x401fu, static_cast<std::uint64_t>(step_), key);
+          const double gauss = std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * core::kPi * u2);
+          best[d] = std::max(0.0, best[d] + faults.sensor_noise * gauss);
+        }
+      }
+    }
+    std::uint8_t bits = 0;
+    core::SensorReadings& out = inputs[i - begin].sensors;
+    for (int d = 0; d < kDirCount; ++d) {
+      const bool active = best[d] <= range;
+      out.range_m[d] = active ? best[d] : core::kNoReading;
+      if (active) bits = static_cast<std::uint8_t>(bits | (1u << d));
+    }
+    sensor_bits_[i] = bits;
+    if (!held_.empty()) held_[i] = out;
+  }
+}
+
+void Simulation::SenseThinkIntegrate() {
+  // sensors sample at their own rate; between samples the last reading holds
+  const bool sample = step_ % world_.sensor_period_steps == 0;
+  const double t = time();
+  const double dt = world_.def.sim.dt;
+  const auto n = static_cast<std::size_t>(world_.count);
+  const auto slot = static_cast<std::size_t>(step_ % world_.latency_steps);
+  core::Message* mail = mailbox_.data() + slot * n;
+  std::uint8_t* full = mail_full_.data() + slot * n;
+  pool_.ForThreads(world_.count, ThreadPool::kMinPerThread, [&](std::int64_t begin, std::int64_t end, int thread) {
+    ThreadScratch& s = scratch_[static_cast<std::size_t>(thread)];
+    core::ControllerInput* in = s.inputs.data();
+    core::ControllerOutput* out = s.outputs.data();
+    for (auto b = static_cast<std::size_t>(begin); b < static_cast<std::size_t>(end); b += kBlock) {
+      const std::size_t e = std::min(static_cast<std::size_t>(end), b + kBlock);
+      // sense
+      const auto t0 = Clock::now();
+      if (sample) {
+        SenseBlock(b, e, in, &s.dropped);
+      } else {
+        for (std::size_t i = b; i < e; ++i) in[i - b].sensors = held_[i];
+      }
+      // think: deliver the message due now (at most one), then tick the controllers
+      const auto t1 = Clock::now();
+      for (std::size_t i = b; i < e; ++i) {
+        core::ControllerInput& input = in[i - b];
+        input.time_s = t;
+        input.position = {x_[i], y_[i], z_[i]};
+        near_uav_[i] = 0;  // found again by this step's metrics
+        if (full[i]) {
+          full[i] = 0;
+          input.inbox = mail + i;
+          input.inbox_count = 1;
+          ++s.delivered;
+        } else {
+          input.inbox = nullptr;
+          input.inbox_count = 0;
+        }
+      }
+      controller_->Step(world_, static_cast<std::int32_t>(b), static_cast<std::int32_t>(e), in, out);
+      for (std::size_t i = b; i < e; ++i) {
+        core::ControllerOutput& o = out[i - b];
+        if (failed_[i]) {
+          // a failed UAV: no control, no radio; it comes straight down
+          o = core::ControllerOutput{};
+          o.target = {x_[i], y_[i], landing_z_[i]};
+          o.speed_mps = world_.def.uav.speed;
+          o.mode = Mode::kFailed;
+          o.dissolved = true;
+        }
+        mode_[i] = o.mode;
+        flags_[i] = static_cast<std::uint8_t>((o.in_narrow ? kFlagNarrow : 0) | (o.goal_reached ? kFlagGoal : 0) |
+                                              (o.dissolved ? kFlagDissolved : 0) | (o.repaired ? kFlagRepaired : 0));
+        leader_[i] = o.leader;
+        slot_offset_[i] = o.slot_offset;
+        sending_[i] = o.send ? 1 : 0;
+        if (o.send) {
+          outbox_[i] = o.message;
+          ++s.sent;
+        }
+      }
+      // integrate into the next positions (this step's stay visible to the radio)
+      const auto t2 = Clock::now();
+      for (std::size_t i = b; i < e; ++i) {
+        const core::ControllerOutput& o = out[i - b];
+        const double ex = o.target.x - x_[i];
+        const double ey = o.target.y - y_[i];
+        const double ez = o.target.z - z_[i];
+        const double dist = std::sqrt(ex * ex + ey * ey + ez * ez);
+        const double reach = o.speed_mps * dt;
+        double moved;
+        if (dist <= reach + 1e-9) {
+          next_x_[i] = o.target.x;
+          next_y_[i] = o.target.y;
+          next_z_[i] = o.target.z;
+          moved = dist;
+        } else {
+          const double f = reach / dist;
+          next_x_[i] = x_[i] + ex * f;
+          next_y_[i] = y_[i] + ey * f;
+          next_z_[i] = z_[i] + ez * f;
+          moved = reach;
+        }
+        path_length_[i] += moved;
+        following_[i] = (o.leader >= 0 && !o.dissolved) ? 1 : 0;
+      }
+      const auto t3 = Clock::now();
+      s.seconds.sense += Seconds(t0, t1);
+      s.seconds.control += Seconds(t1, t2);
+      s.seconds.integrate += Seconds(t2, t3);
+    }
+  });
+}
+
+void Simulation::Radio() {
+  // one-way broadcasts: each UAV hears this step's message of its leader when
+  // in range and not lost (counter-based draw: the same for any thread split);
+  // it is delivered latency_steps from now
+  const auto n = static_cast<std::size_t>(world_.count);
+  const auto slot = static_cast<std::size_t>(step_ % world_.latency_steps);
+  core::Message* mail = mailbox_.data() + slot * n;
+  std::uint8_t* full = mail_full_.data() + slot * n;
   const CommsDef& comms = world_.def.comms;
   const double range2 = comms.range * comms.range;
-  // who listens to whom this step (a repaired tree differs from the plan): CSR by leader
-  const std::size_t n = outputs_.size();
-  std::fill(listener_start_.begin(), listener_start_.end(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t l = outputs_[i].leader;
-    if (l >= 0 && !failed_[i]) ++listener_start_[static_cast<std::size_t>(l) + 1];
-  }
-  for (std::size_t i = 1; i <= n; ++i) listener_start_[i] += listener_start_[i - 1];
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t l = outputs_[i].leader;
-    if (l >= 0 && !failed_[i]) listener_ids_[static_cast<std::size_t>(listener_start_[static_cast<std::size_t>(l)]++)] = static_cast<std::int32_t>(i);
-  }
-  for (std::size_t i = n; i > 0; --i) listener_start_[i] = listener_start_[i - 1];
-  listener_start_[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const core::ControllerOutput& out = outputs_[i];
-    if (!out.send) continue;
-    ++messages_sent_;
-    ++step_messages_;
-    for (std::int32_t s = listener_start_[i]; s < listener_start_[i + 1]; ++s) {
-      const std::int32_t f = listener_ids_[static_cast<std::size_t>(s)];
-      const auto fi = static_cast<std::size_t>(f);
-      const double ex = x_[fi] - x_[i];
-      const double ey = y_[fi] - y_[i];
-      const double ez = z_[fi] - z_[i];
+  const std::int32_t* leaders = leader_.data();
+  pool_.ForThreads(world_.count, 4 * ThreadPool::kMinPerThread, [&](std::int64_t begin, std::int64_t end, int thread) {
+    const auto t0 = Clock::now();
+    for (auto f = static_cast<std::size_t>(begin); f < static_cast<std::size_t>(end); ++f) {
+      // a UAV listens to the leader its controller follows now (a repaired
+      // tree differs from the plan); a failed one hears nothing
+      const std::int32_t leader = leaders[f];
+      if (leader < 0 || failed_[f]) continue;
+      const auto l = static_cast<std::size_t>(leader);
+      if (!sending_[l]) continue;
+      const double ex = x_[f] - x_[l];
+      const double ey = y_[f] - y_[l];
+      const double ez = z_[f] - z_[l];
       if (ex * ex + ey * ey + ez * ez > range2) continue;
       if (comms.loss > 0.0 &&
-          UniformFromIds(world_.def.seed, i, out.message.sequence, static_cast<std::uint64_t>(f)) < comms.loss) {
+          UniformFromIds(world_.def.seed, l, outbox_[l].sequence, static_cast<std::uint64_t>(f)) < comms.loss) {
         continue;
       }
-      in_flight_.push_back({step_ + world_.latency_steps, f, out.message});
+      mail[f] = outbox_[l];
+      full[f] = 1;
     }
+    scratch_[static_cast<std::size_t>(thread)].seconds.radio += Seconds(t0, Clock::now());
+  });
+  std::int64_t sent = 0;
+  for (ThreadScratch& s : scratch_) {
+    sent += s.sent;
+    s.sent = 0;
+    messages_delivered_ += s.delivered;
+    s.delivered = 0;
+    readings_dropped_ += s.dropped;
+    s.dropped = 0;
   }
+  step_messages_ = sent;
+  messages_sent_ += sent;
 }
 
-void Simulation::Integrate() {
-  const double dt = world_.def.sim.dt;
-  pool_.For(world_.count, [&](std::int64_t begin, std::int64_t end) {
-    for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
-      const core::ControllerOutput& out = outputs_[i];
-      const double ex = out.target.x - x_[i];
-      const double ey = out.target.y - y_[i];
-      const double ez = out.target.z - z_[i];
-      const double dist = std::sqrt(ex * ex + ey * ey + ez * ez);
-      const double reach = out.speed_mps * dt;
-      double moved;
-      if (dist <= reach + 1e-9) {
-        x_[i] = out.target.x;
-        y_[i] = out.target.y;
-        z_[i] = out.target.z;
-        moved = dist;
-      } else {
-        const double f = reach / dist;
-        x_[i] += ex * f;
-        y_[i] += ey * f;
-        z_[i] += ez * f;
-        moved = reach;
+void Simulation::SweepPairs() {
+  // every pair of UAVs within the separation distance, once: cell by cell, the
+  // UAVs of a cell meet each other and those of the 13 cells "ahead" of it
+  // (cells are at least that distance wide). The results (a minimum, a set of
+  // pairs, flags) do not depend on the order, so rows of cells are split
+  // between the threads.
+  const auto n = static_cast<std::size_t>(world_.count);
+  const double sense = world_.def.sensors.range + world_.def.uav.radius;
+  const double sense2 = sense * sense;  // as ForNeighbours computes it
+  const double radius = world_.def.uav.radius;
+  const double contact2 = 4.0 * radius * radius;
+  // who will see another UAV (every UAV with detect_uavs; else fallen ones only)
+  const bool see_uavs = world_.def.sensors.detect_uavs || failed_count_ > 0;
+  const std::int32_t dx = grid_dims_[0];
+  const std::int32_t dy = grid_dims_[1];
+  const std::int32_t dz = grid_dims_[2];
+  const std::int64_t rows = std::int64_t{dy} * dz;
+  // threads only for a swarm worth it (the rows of an empty arena are cheap)
+  const bool parallel = pool_.ChunksFor(world_.count, ThreadPool::kMinPerThread) > 1;
+  pool_.ForThreads(rows, parallel ? 1 : rows + 1, [&](std::int64_t first_row, std::int64_t last_row, int thread) {
+    const auto t0 = Clock::now();
+    ThreadScratch& s = scratch_[static_cast<std::size_t>(thread)];
+    const std::int32_t* ids = grid_ids_.data();
+    const std::int32_t* start = grid_start_.data();
+    const double* xs = x_.data();
+    const double* ys = y_.data();
+    const double* zs = z_.data();
+    std::uint8_t* near = near_uav_.data();
+    double min_sep2 = s.min_sep2;  // over every candidate pair; only meaningful when <= r2
+    auto pair = [&](std::size_t i, std::size_t j, double d2) {
+      // the rare cases: a contact, or a UAV the other's sensors can see
+      if (d2 < contact2) s.touching.push_back(static_cast<std::uint64_t>(std::min(i, j)) * n + std::max(i, j));
+      if (see_uavs && d2 <= sense2) {
+        std::atomic_ref<std::uint8_t>(near[i]).store(1, std::memory_order_relaxed);
+        std::atomic_ref<std::uint8_t>(near[j]).store(1, std::memory_order_relaxed);
       }
-      path_length_[i] += moved;
-      mode_[i] = out.mode;
-      following_[i] = (out.leader >= 0 && !out.dissolved) ? 1 : 0;
-      leader_[i] = following_[i] ? out.leader : -1;
+    };
+    auto visit = [&](std::size_t i, std::int32_t from, std::int32_t to) {
+      const double px = xs[i];
+      const double py = ys[i];
+      const double pz = zs[i];
+      for (std::int32_t k = from; k < to; ++k) {
+        const auto j = static_cast<std::size_t>(ids[k]);
+        const double ex = xs[j] - px;
+        const double ey = ys[j] - py;
+        const double ez = zs[j] - pz;
+        const double d2 = ex * ex + ey * ey + ez * ez;
+        min_sep2 = std::min(min_sep2, d2);
+        if (d2 < contact2 || (see_uavs && d2 <= sense2)) pair(i, j, d2);
+      }
+    };
+    for (std::int64_t row = first_row; row < last_row; ++row) {
+      const auto y = static_cast<std::int32_t>(row % dy);
+      const auto z = static_cast<std::int32_t>(row / dy);
+      const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(dx);
+      for (std::int32_t x = 0; x < dx; ++x) {
+        const std::size_t c = base + static_cast<std::size_t>(x);
+        const std::int32_t a = start[c];
+        const std::int32_t b = start[c + 1];
+        if (a == b) continue;
+        // the cells ahead: the next of the row, three of the next row, nine of the next layer
+        std::int32_t run_from[5];
+        std::int32_t run_to[5];
+        int runs = 0;
+        if (x + 1 < dx) {
+          run_from[runs] = b;
+          run_to[runs++] = start[c + 2];
+        }
+        const std::size_t x0 = static_cast<std::size_t>(std::max(x - 1, 0));
+        const std::size_t x1 = static_cast<std::size_t>(std::min(x + 1, dx - 1));
+        auto add_row = [&](std::int32_t zz, std::int32_t yy) {
+          const std::size_t r = (static_cast<std::size_t>(zz) * static_cast<std::size_t>(dy) + static_cast<std::size_t>(yy)) *
+                                static_cast<std::size_t>(dx);
+          run_from[runs] = start[r + x0];
+          run_to[runs++] = start[r + x1 + 1];
+        };
+        if (y + 1 < dy) add_row(z, y + 1);
+        if (z + 1 < dz) {
+          for (std::int32_t yy = std::max(y - 1, 0); yy <= std::min(y + 1, dy - 1); ++yy) add_row(z + 1, yy);
+        }
+        for (std::int32_t k = a; k < b; ++k) {
+          const auto i = static_cast<std::size_t>(ids[k]);
+          visit(i, k + 1, b);
+          for (int r = 0; r < runs; ++r) visit(i, run_from[r], run_to[r]);
+        }
+      }
     }
+    s.min_sep2 = min_sep2;
+    s.seconds.metrics += Seconds(t0, Clock::now());
   });
 }
 
@@ -376,21 +620,145 @@ void Simulation::Observe() {
   const double t = time();  // after this step
   const double dt = world_.def.sim.dt;
   const double radius = world_.def.uav.radius;
-  const auto& boxes = world_.obstacles.boxes();
+  const double range = world_.def.sensors.range;
+  const double box_range2 = range * range * (1.0 + 1e-9);  // SenseBox's test
+  const double radius2_margin = radius * radius * (1.0 + 1e-6);  // beyond it, sqrt(d2) >= radius
+  const Box* boxes = world_.obstacles.boxes().data();
+  const auto t0 = Clock::now();
   BuildUavGrid();
+  const auto t1 = Clock::now();
+  scratch_[0].seconds.index += Seconds(t0, t1);
 
-  // separation and UAV-UAV contacts (pairs i < j)
+  for (ThreadScratch& s : scratch_) {
+    s.events.clear();
+    s.team_events.clear();
+    s.touching.clear();
+    s.collisions_obstacle = 0;
+    s.followers = 0;
+    s.reached = 0;
+    s.repairs = 0;
+    s.min_sep2 = std::numeric_limits<double>::infinity();
+    s.min_clearance = 1e300;
+    s.min_box_d2 = std::numeric_limits<double>::infinity();
+    s.formation_max2 = 0.0;
+  }
+  // separation, UAV-UAV contacts and who will see another UAV
+  SweepPairs();
+
+  const auto blocks = static_cast<std::int64_t>(formation_block_sq_.size());
+  const bool parallel = pool_.ChunksFor(world_.count, ThreadPool::kMinPerThread) > 1;
+  pool_.ForThreads(blocks, parallel ? 1 : blocks + 1, [&](std::int64_t first, std::int64_t last, int thread) {
+    const auto ta = Clock::now();
+    ThreadScratch& s = scratch_[static_cast<std::size_t>(thread)];
+    for (auto block = static_cast<std::size_t>(first); block < static_cast<std::size_t>(last); ++block) {
+      const std::size_t begin = block * kObserveBlock;
+      const std::size_t end = std::min(n, begin + kObserveBlock);
+      double formation_sq = 0.0;
+      for (std::size_t i = begin; i < end; ++i) {
+        // obstacle contact and clearance (and what the next step's sensors can see),
+        // formation error, waiting, passages, goals
+        const Vec3 p{x_[i], y_[i], z_[i]};
+        // clearance = min(faces, boxes): the boxes' squared distances are
+        // compared, one square root at the end (sqrt is monotone and exact
+        // to the last bit, so the minimum is the same)
+        const double faces = DistanceToArenaFaces(world_.def.arena, p);
+        double box_d2 = std::numeric_limits<double>::infinity();
+        std::uint8_t near = faces <= range ? kNearFace : 0;
+        for (std::int32_t id : world_.obstacles.Near(p)) {
+          const Vec3 g = BoxGaps(boxes[static_cast<std::size_t>(id)], p);
+          box_d2 = std::min(box_d2, g.x * g.x + g.y * g.y + g.z * g.z);
+        }
+        if (box_d2 <= box_range2) near |= kNearBox;
+        near_static_[i] = near;
+        const bool fallen = failed_[i] != 0;  // rests on what is below it
+        if (!fallen) {
+          s.min_clearance = std::min(s.min_clearance, faces);
+          s.min_box_d2 = std::min(s.min_box_d2, box_d2);
+        }
+        const bool touching_now =
+            !fallen && (faces < radius || (box_d2 < radius2_margin && std::sqrt(box_d2) < radius));
+        if (touching_now && !touching_obstacle_[i]) {
+          ++s.collisions_obstacle;
+          s.events.push_back({t, Event::Type::kCollisionObstacle, static_cast<std::int32_t>(i), -1, mode_[i]});
+        }
+        touching_obstacle_[i] = touching_now ? 1 : 0;
+
+        if (following_[i]) {
+          const auto l = static_cast<std::size_t>(leader_[i]);
+          const Vec3 slot = Vec3{x_[l], y_[l], z_[l]} + slot_offset_[i];
+          const Vec3 e = p - slot;
+          const double e2 = core::Dot(e, e);
+          formation_sq += e2;
+          s.formation_max2 = std::max(s.formation_max2, e2);  // sqrt at the end: the same maximum
+          ++s.followers;
+          if (mode_[i] == Mode::kWait) wait_time_[i] += dt;
+        }
+
+        const std::uint8_t flags = flags_[i];
+        const bool narrow = flags & kFlagNarrow;
+        if (narrow != static_cast<bool>(observed_[i] & kSeenNarrow)) {
+          s.events.push_back({t, narrow ? Event::Type::kNarrowEnter : Event::Type::kNarrowExit,
+                              static_cast<std::int32_t>(i), -1, mode_[i]});
+          observed_[i] = static_cast<std::uint8_t>(narrow ? (observed_[i] | kSeenNarrow) : (observed_[i] & ~kSeenNarrow));
+        }
+        if (narrow) {
+          if (narrow_first_[i] < 0) narrow_first_[i] = static_cast<std::int32_t>(step_);
+          narrow_last_[i] = static_cast<std::int32_t>(step_);
+        }
+
+        if (flags & kFlagRepaired) {
+          ++s.repairs;
+          s.events.push_back({t, Event::Type::kRepair, static_cast<std::int32_t>(i), leader_[i], mode_[i]});
+        }
+        if ((flags & kFlagGoal) && !(observed_[i] & kSeenGoal) && !fallen) {
+          observed_[i] |= kSeenGoal;
+          ++s.reached;
+          s.events.push_back({t, Event::Type::kGoalReached, static_cast<std::int32_t>(i), -1, mode_[i]});
+        }
+
+        // mode events, debounced so a one-step hover between moves is not an event
+        if (mode_[i] != current_mode_[i]) {
+          current_mode_[i] = mode_[i];
+          mode_since_[i] = static_cast<std::int32_t>(step_);
+        } else if (current_mode_[i] != reported_mode_[i] && step_ - mode_since_[i] >= kModeDebounceSteps) {
+          reported_mode_[i] = current_mode_[i];
+          s.events.push_back({static_cast<double>(mode_since_[i]) * dt, Event::Type::kMode, static_cast<std::int32_t>(i),
+                              -1, current_mode_[i]});
+        }
+
+        // a team's goal: its leader (planned, or promoted) dissolves the
+        // formation; the first in id order counts (merged below)
+        if (!fallen && leader_[i] < 0 && (flags & kFlagDissolved) &&
+            !team_at_goal_[static_cast<std::size_t>(world_.team_of[i])]) {
+          s.team_events.push_back({t, Event::Type::kTeamGoal, static_cast<std::int32_t>(i), -1, mode_[i]});
+        }
+      }
+      formation_block_sq_[block] = formation_sq;
+    }
+    s.seconds.metrics += Seconds(ta, Clock::now());
+  });
+
+  // merge the threads' results in thread order (= UAV id order)
+  const auto t2 = Clock::now();
   double min_sep2 = std::numeric_limits<double>::infinity();
   std::vector<std::uint64_t>& touching = touching_now_;
   touching.clear();
-  const double contact2 = 4.0 * radius * radius;
-  for (std::size_t i = 0; i < n; ++i) {
-    ForNeighbours(i, world_.uav_cell_m, [&](std::size_t j, double d2) {
-      if (j < i) return;
-      min_sep2 = std::min(min_sep2, d2);
-      if (d2 < contact2) touching.push_back(static_cast<std::uint64_t>(i) * n + j);
-    });
+  double formation_max = 0.0;
+  std::int64_t followers = 0;
+  for (const ThreadScratch& s : scratch_) {
+    min_sep2 = std::min(min_sep2, s.min_sep2);
+    touching.insert(touching.end(), s.touching.begin(), s.touching.end());
+    min_clearance_ = std::min(min_clearance_, s.min_clearance);
+    if (s.min_box_d2 < std::numeric_limits<double>::infinity()) {
+      min_clearance_ = std::min(min_clearance_, std::sqrt(s.min_box_d2));
+    }
+    collisions_obstacle_ += s.collisions_obstacle;
+    formation_max = std::max(formation_max, std::sqrt(s.formation_max2));
+    followers += s.followers;
+    reached_count_ += s.reached;
+    repairs_ += s.repairs;
   }
+  if (min_sep2 > world_.uav_cell_m * world_.uav_cell_m) min_sep2 = std::numeric_limits<double>::infinity();
   std::sort(touching.begin(), touching.end());
   for (std::uint64_t key : touching) {
     if (!std::binary_search(touching_pairs_.begin(), touching_pairs_.end(), key)) {
@@ -400,6 +768,18 @@ void Simulation::Observe() {
     }
   }
   touching_pairs_.swap(touching);
+  for (const ThreadScratch& s : scratch_) events_.insert(events_.end(), s.events.begin(), s.events.end());
+  for (const ThreadScratch& s : scratch_) {
+    for (const Event& e : s.team_events) {
+      const auto team = static_cast<std::size_t>(world_.team_of[static_cast<std::size_t>(e.uav)]);
+      if (team_at_goal_[team]) continue;
+      team_at_goal_[team] = 1;
+      ++teams_at_goal_;
+      events_.push_back(e);
+    }
+  }
+  if (!time_to_goal_ && teams_at_goal_ == world_.team_count()) time_to_goal_ = t;
+
   summary_.t = t;
   summary_.min_separation_m.reset();
   if (std::isfinite(min_sep2)) {
@@ -407,75 +787,8 @@ void Simulation::Observe() {
     summary_.min_separation_m = sep;
     if (!min_separation_ || sep < *min_separation_) min_separation_ = sep;
   }
-
-  // per UAV: obstacle contact and clearance, formation error, waiting, passages, goals
   double formation_sq = 0.0;
-  double formation_max = 0.0;
-  std::int64_t followers = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 p{x_[i], y_[i], z_[i]};
-    double clearance = DistanceToArenaFaces(world_.def.arena, p);
-    for (std::int32_t id : world_.obstacles.Near(p)) {
-      clearance = std::min(clearance, DistanceToBox(boxes[static_cast<std::size_t>(id)], p));
-    }
-    if (!failed_[i]) min_clearance_ = std::min(min_clearance_, clearance);  // a fallen UAV rests on the floor
-    const bool touching_now = clearance < radius && !failed_[i];  // a fallen UAV rests on what is below it
-    if (touching_now && !touching_obstacle_[i]) {
-      ++collisions_obstacle_;
-      events_.push_back({t, Event::Type::kCollisionObstacle, static_cast<std::int32_t>(i), -1, mode_[i]});
-    }
-    touching_obstacle_[i] = touching_now ? 1 : 0;
-
-    if (following_[i]) {
-      const auto l = static_cast<std::size_t>(leader_[i]);
-      const Vec3 slot = Vec3{x_[l], y_[l], z_[l]} + outputs_[i].slot_offset;
-      const Vec3 e = p - slot;
-      const double e2 = core::Dot(e, e);
-      formation_sq += e2;
-      formation_max = std::max(formation_max, std::sqrt(e2));
-      ++followers;
-      if (mode_[i] == Mode::kWait) wait_time_[i] += dt;
-    }
-
-    const bool narrow = outputs_[i].in_narrow;
-    if (narrow != static_cast<bool>(in_narrow_[i])) {
-      events_.push_back({t, narrow ? Event::Type::kNarrowEnter : Event::Type::kNarrowExit, static_cast<std::int32_t>(i),
-                         -1, mode_[i]});
-      in_narrow_[i] = narrow ? 1 : 0;
-    }
-    if (narrow) {
-      if (narrow_first_[i] < 0.0) narrow_first_[i] = t;
-      narrow_last_[i] = t;
-    }
-
-    if (outputs_[i].repaired) {
-      ++repairs_;
-      events_.push_back({t, Event::Type::kRepair, static_cast<std::int32_t>(i), outputs_[i].leader, mode_[i]});
-    }
-    if (outputs_[i].goal_reached && !goal_reached_[i] && !failed_[i]) {
-      goal_reached_[i] = 1;
-      ++reached_count_;
-      events_.push_back({t, Event::Type::kGoalReached, static_cast<std::int32_t>(i), -1, mode_[i]});
-    }
-
-    // mode events, debounced so a one-step hover between moves is not an event
-    if (mode_[i] != current_mode_[i]) {
-      current_mode_[i] = mode_[i];
-      mode_since_[i] = step_;
-    } else if (current_mode_[i] != reported_mode_[i] && step_ - mode_since_[i] >= kModeDebounceSteps) {
-      reported_mode_[i] = current_mode_[i];
-      events_.push_back({static_cast<double>(mode_since_[i]) * dt, Event::Type::kMode, static_cast<std::int32_t>(i), -1,
-                         current_mode_[i]});
-    }
-  }
-  // the team goal: the team's leader (UAV 0, or the one promoted) dissolves the formation
-  for (std::size_t i = 0; i < n && !team_dissolved_; ++i) {
-    if (!failed_[i] && outputs_[i].leader < 0 && outputs_[i].dissolved) {
-      team_dissolved_ = true;
-      time_to_goal_ = t;
-      events_.push_back({t, Event::Type::kTeamGoal, static_cast<std::int32_t>(i), -1, mode_[i]});
-    }
-  }
+  for (double block_sq : formation_block_sq_) formation_sq += block_sq;
   formation_sq_sum_ += formation_sq;
   formation_samples_ += followers;
   formation_max_ = std::max(formation_max_, formation_max);
@@ -483,19 +796,40 @@ void Simulation::Observe() {
   summary_.formation_error_max_m = formation_max;
   summary_.messages_sent = step_messages_;
   if (!completion_time_ && reached_count_ == world_.count - failed_count_) completion_time_ = t;
+  scratch_[0].seconds.metrics += Seconds(t2, Clock::now());
 }
 
 void Simulation::Step() {
   if (finished_) return;
   events_.clear();
-  if (step_ == 0) BuildUavGrid();
-  Sense();
-  Think();
-  Act();
-  Integrate();
+  if (step_ == 0) {
+    const auto t0 = Clock::now();
+    BuildUavGrid();
+    scratch_[0].seconds.index += Seconds(t0, Clock::now());
+  }
+  StartFailures();
+  SenseThinkIntegrate();
+  for (std::int32_t i : failing_now_) {
+    failed_[static_cast<std::size_t>(i)] = kFailed;
+    ++failed_count_;
+  }
+  Radio();
+  x_.swap(next_x_);
+  y_.swap(next_y_);
+  z_.swap(next_z_);
   ++step_;
   Observe();
   if (completion_time_ || step_ >= world_.max_steps) finished_ = true;
+  PhaseSeconds total;
+  for (const ThreadScratch& s : scratch_) {
+    total.index += s.seconds.index;
+    total.sense += s.seconds.sense;
+    total.control += s.seconds.control;
+    total.radio += s.seconds.radio;
+    total.integrate += s.seconds.integrate;
+    total.metrics += s.seconds.metrics;
+  }
+  phase_total_ = total;
 }
 
 Metrics Simulation::metrics() const {
@@ -524,25 +858,27 @@ Metrics Simulation::metrics() const {
   m.messages_delivered = messages_delivered_;
   m.message_bytes = messages_sent_ * static_cast<std::int64_t>(core::kMessageBytes);
   double wait_sum = 0.0;
-  for (std::size_t i = 1; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (world_.links[i].leader < 0) continue;
     wait_sum += wait_time_[i];
     m.follower_wait_max_s = std::max(m.follower_wait_max_s, wait_time_[i]);
   }
-  m.follower_wait_mean_s = n > 1 ? wait_sum / static_cast<double>(n - 1) : 0.0;
+  m.follower_wait_mean_s = follower_count_ > 0 ? wait_sum / static_cast<double>(follower_count_) : 0.0;
   double first = 1e300;
   double last = -1.0;
+  const double dt = world_.def.sim.dt;
   for (std::size_t i = 0; i < n; ++i) {
-    if (narrow_first_[i] < 0.0) continue;
+    if (narrow_first_[i] < 0) continue;
     ++m.passage_uavs;
-    first = std::min(first, narrow_first_[i]);
-    last = std::max(last, narrow_last_[i]);
+    first = std::min(first, static_cast<double>(narrow_first_[i]) * dt);  // the time() of that step
+    last = std::max(last, static_cast<double>(narrow_last_[i]) * dt);
   }
   if (m.passage_uavs >= 2 && last > first) m.passage_flow_uavs_per_s = m.passage_uavs / (last - first);
   m.sensor_faults = controller_->FaultCount();
   m.goals_reached = reached_count_;
   m.uav_failures = failed_count_;
   m.repairs = repairs_;
-  for (std::uint32_t d : dropped_) m.readings_dropped += d;
+  m.readings_dropped = readings_dropped_;
   return m;
 }
 

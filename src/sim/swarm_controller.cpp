@@ -4,17 +4,21 @@ namespace triflock::sim {
 
 void EpbhaSwarm::Init(const World& world) {
   states_.resize(static_cast<std::size_t>(world.count));
+  core::ControllerParams params;
   for (std::int32_t i = 0; i < world.count; ++i) {
-    core::ControllerInit(world.params[static_cast<std::size_t>(i)], world.starts[static_cast<std::size_t>(i)],
-                         &states_[static_cast<std::size_t>(i)]);
+    world.FillParams(i, &params);
+    core::ControllerInit(params, world.starts[static_cast<std::size_t>(i)], &states_[static_cast<std::size_t>(i)]);
   }
 }
 
 void EpbhaSwarm::Step(const World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
                       core::ControllerOutput* outputs) {
+  // the shared parameters are copied once per range; each UAV patches its own fields
+  core::ControllerParams params = world.base_params;
   for (std::int32_t i = begin; i < end; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    core::ControllerStep(world.params[k], &states_[k], inputs[k], &outputs[k]);
+    const auto k = static_cast<std::size_t>(i - begin);
+    world.PatchParams(i, &params);
+    core::ControllerStep(params, &states_[static_cast<std::size_t>(i)], inputs[k], &outputs[k]);
   }
 }
 

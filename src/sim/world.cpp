@@ -36,7 +36,112 @@ std::vector<Vec3> SlotsFromTeam(const WorldDef& def, const std::vector<core::For
   return slots;
 }
 
+// Everything that follows from the links, slots, starts and teams already in `w`.
+void FinishWorld(World& w) {
+  const WorldDef& def = w.def;
+  const auto n = static_cast<std::size_t>(w.count);
+
+  // followers of each UAV (CSR, in id order)
+  w.follower_start.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (w.links[i].leader >= 0) ++w.follower_start[static_cast<std::size_t>(w.links[i].leader) + 1];
+  }
+  for (std::size_t i = 1; i <= n; ++i) w.follower_start[i] += w.follower_start[i - 1];
+  w.follower_ids.resize(static_cast<std::size_t>(w.follower_start[n]));
+  {
+    std::vector<std::int32_t> fill(w.follower_start.begin(), w.follower_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (w.links[i].leader < 0) continue;
+      w.follower_ids[static_cast<std::size_t>(fill[static_cast<std::size_t>(w.links[i].leader)]++)] =
+          static_cast<std::int32_t>(i);
+    }
+  }
+
+  const double half = def.sensors.fov_deg * 0.5 * core::kPi / 180.0;
+  w.tan_half = std::tan(half);
+  w.sin_half = std::sin(half);
+  w.cos_half = std::cos(half);
+  w.max_steps = static_cast<std::int64_t>(std::ceil(def.sim.max_time / def.sim.dt - 1e-9));
+  w.sensor_period_steps =
+      def.sensors.rate_hz <= 0.0
+          ? 1
+          : std::max<std::int32_t>(1, static_cast<std::int32_t>(std::lround(1.0 / (def.sensors.rate_hz * def.sim.dt))));
+  w.latency_steps = std::max<std::int32_t>(
+      1, static_cast<std::int32_t>(std::ceil(def.comms.latency / def.sim.dt - 1e-9)));
+  w.uav_cell_m = std::max(def.sensors.range + def.uav.radius, def.swarm.spacing);
+  w.obstacles = ObstacleIndex(def.obstacles, def.arena, def.sensors.range + def.uav.radius);
+
+  // the parameters every UAV shares
+  core::ControllerParams& p = w.base_params;
+  p = core::ControllerParams{};
+  p.step_m = def.planner.step;
+  for (int k = 0; k < 3; ++k) p.weights[k] = def.planner.weights[static_cast<std::size_t>(k)];
+  p.accuracy_m = def.planner.accuracy;
+  p.sensor_range_m = def.sensors.range;
+  p.clearance_m = 1.5 * def.uav.radius;
+  // blocked below the distance at which a seen point could pass closer than
+  // the clearance: on the axis after one step, or at the cone's edge abeam
+  p.block_distance_m = std::max(def.planner.step + p.clearance_m, p.clearance_m / w.sin_half);
+  p.keep_out_m = p.clearance_m;
+  p.speed_mps = def.uav.speed;
+  p.boost = def.uav.boost;
+  p.spacing_m = def.swarm.spacing;
+  p.slot_tolerance_m = def.swarm.slot_tolerance;
+  // the formation plan, for repairs (moving World keeps the vectors' buffers)
+  p.links = w.links.data();
+  p.team_slots = w.slot_from_team.data();
+  p.count = w.count;
+  const double half_angle = def.swarm.half_angle_deg * core::kPi / 180.0;
+  w.slot_offset_of_side[0] = core::SlotOffset(core::Side::kLeft, def.swarm.spacing, half_angle);
+  w.slot_offset_of_side[1] = core::SlotOffset(core::Side::kRight, def.swarm.spacing, half_angle);
+
+  // altitude layers for narrow passages: adjacent slots of a row differ by one
+  // layer; a layer is a whole number of lattice steps of at least 1.5 radii
+  const double row_pitch = 2.0 * def.swarm.spacing * std::sin(half_angle);
+  w.layer_m = row_pitch > 0.0 ? def.planner.step * std::ceil(1.5 * def.uav.radius / def.planner.step - 1e-9) : 0.0;
+  w.layer_index.assign(n, 0.0f);
+  if (row_pitch > 0.0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      w.layer_index[i] = static_cast<float>(std::round(2.0 * w.slot_from_team[i].y / row_pitch));
+    }
+  }
+  w.has_individual.assign(n, 0);
+  for (const IndividualGoal& g : w.individual) w.has_individual[static_cast<std::size_t>(g.uav)] = 1;
+
+  // failures, in time order (ties by UAV id)
+  w.failures.clear();
+  for (const UavFailure& f : def.faults.uav_failures) {
+    w.failures.push_back({static_cast<std::int64_t>(std::ceil(f.at / def.sim.dt - 1e-9)), f.uav});
+  }
+  std::sort(w.failures.begin(), w.failures.end(),
+            [](const auto& a, const auto& b) { return a.step != b.step ? a.step < b.step : a.uav < b.uav; });
+}
+
 }  // namespace
+
+void World::PatchParams(std::int32_t i, core::ControllerParams* params) const {
+  core::ControllerParams& p = *params;
+  const auto k = static_cast<std::size_t>(i);
+  const core::FormationLink link = links[k];
+  const auto team = static_cast<std::size_t>(team_of[k]);
+  p.id = i;
+  p.leader = link.leader;
+  p.slot_offset = link.leader < 0 ? Vec3{} : slot_offset_of_side[static_cast<int>(link.side)];
+  p.layer_offset_m = static_cast<double>(layer_index[k]) * layer_m;
+  p.relays = follower_start[k + 1] > follower_start[k];
+  p.waypoints = waypoints.data() + team_waypoint_start[team];  // moving World keeps the vector's buffer
+  p.waypoint_count = team_waypoint_start[team + 1] - team_waypoint_start[team];
+  p.depart_time_s = link.leader < 0 ? team_depart_s[team] : 0.0;
+  if (has_individual[k]) {
+    const auto it = std::lower_bound(individual.begin(), individual.end(), i,
+                                     [](const IndividualGoal& g, std::int32_t id) { return g.uav < id; });
+    p.has_individual_goal = true;
+    p.individual_goal = it->goal;
+  } else {
+    p.has_individual_goal = base_params.has_individual_goal;
+    p.individual_goal = base_params.individual_goal;
+  }
+}
 
 std::vector<Vec3> StartPositions(const WorldDef& def) {
   if (!def.swarm.starts.empty()) return def.swarm.starts;
@@ -57,40 +162,11 @@ World BuildWorld(const WorldDef& def) {
   w.slot_from_team = SlotsFromTeam(def, w.links);
   w.starts = StartPositions(def);
 
-  // followers of each UAV (CSR, in id order)
-  w.follower_start.assign(n + 1, 0);
-  for (std::size_t i = 1; i < n; ++i) ++w.follower_start[static_cast<std::size_t>(w.links[i].leader) + 1];
-  for (std::size_t i = 1; i <= n; ++i) w.follower_start[i] += w.follower_start[i - 1];
-  w.follower_ids.resize(n > 0 ? n - 1 : 0);
-  {
-    std::vector<std::int32_t> fill(w.follower_start.begin(), w.follower_start.end() - 1);
-    for (std::size_t i = 1; i < n; ++i) {
-      w.follower_ids[static_cast<std::size_t>(fill[static_cast<std::size_t>(w.links[i].leader)]++)] =
-          static_cast<std::int32_t>(i);
-    }
-  }
-
-  const double half = def.sensors.fov_deg * 0.5 * core::kPi / 180.0;
-  w.tan_half = std::tan(half);
-  w.sin_half = std::sin(half);
-  w.cos_half = std::cos(half);
-  w.max_steps = static_cast<std::int64_t>(std::ceil(def.sim.max_time / def.sim.dt - 1e-9));
-  w.sensor_period_steps =
-      def.sensors.rate_hz <= 0.0
-          ? 1
-          : std::max<std::int32_t>(1, static_cast<std::int32_t>(std::lround(1.0 / (def.sensors.rate_hz * def.sim.dt))));
-  w.latency_steps = std::max<std::int32_t>(
-      1, static_cast<std::int32_t>(std::ceil(def.comms.latency / def.sim.dt - 1e-9)));
-  w.uav_cell_m = std::max(def.sensors.range + def.uav.radius, def.swarm.spacing);
-  w.obstacles = ObstacleIndex(def.obstacles, def.arena, def.sensors.range + def.uav.radius);
+  // one team, rooted at UAV 0
+  w.team_of.assign(n, 0);
+  w.team_leader = {0};
   w.waypoints = def.mission.waypoints;
-
-  // altitude layers for narrow passages: adjacent slots of a row differ by one
-  // layer; a layer is a whole number of lattice steps of at least 1.5 radii
-  const double half_angle = def.swarm.half_angle_deg * core::kPi / 180.0;
-  const double row_pitch = 2.0 * def.swarm.spacing * std::sin(half_angle);
-  const double layer = def.planner.step * std::ceil(1.5 * def.uav.radius / def.planner.step - 1e-9);
-
+  w.team_waypoint_start = {0, static_cast<std::int32_t>(w.waypoints.size())};
   // the team leader waits for followers to assemble when they start elsewhere
   double depart = 0.0;
   if (!def.swarm.starts.empty()) {
@@ -100,46 +176,73 @@ World BuildWorld(const WorldDef& def) {
       depart = std::max(depart, 2.0 * manhattan / def.uav.speed + 2.0);
     }
   }
+  w.team_depart_s = {depart};
+  // individual goals, one per UAV (a later entry for the same UAV wins)
+  w.individual = def.mission.individual;
+  std::stable_sort(w.individual.begin(), w.individual.end(),
+                   [](const IndividualGoal& a, const IndividualGoal& b) { return a.uav < b.uav; });
+  std::vector<IndividualGoal> last;
+  for (std::size_t k = 0; k < w.individual.size(); ++k) {
+    if (k + 1 < w.individual.size() && w.individual[k + 1].uav == w.individual[k].uav) continue;
+    last.push_back(w.individual[k]);
+  }
+  w.individual = std::move(last);
+  FinishWorld(w);
+  return w;
+}
 
-  w.params.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    core::ControllerParams& p = w.params[i];
-    p.id = static_cast<std::int32_t>(i);
-    p.step_m = def.planner.step;
-    for (int k = 0; k < 3; ++k) p.weights[k] = def.planner.weights[static_cast<std::size_t>(k)];
-    p.accuracy_m = def.planner.accuracy;
-    p.sensor_range_m = def.sensors.range;
-    p.clearance_m = 1.5 * def.uav.radius;
-    // blocked below the distance at which a seen point could pass closer than
-    // the clearance: on the axis after one step, or at the cone's edge abeam
-    p.block_distance_m = std::max(def.planner.step + p.clearance_m, p.clearance_m / w.sin_half);
-    p.keep_out_m = p.clearance_m;
-    p.speed_mps = def.uav.speed;
-    p.boost = def.uav.boost;
-    p.leader = w.links[i].leader;
-    p.slot_offset = i == 0 ? Vec3{} : core::SlotOffset(w.links[i].side, def.swarm.spacing, half_angle);
-    p.spacing_m = def.swarm.spacing;
-    p.slot_tolerance_m = def.swarm.slot_tolerance;
-    p.layer_offset_m = row_pitch > 0.0 ? std::round(2.0 * w.slot_from_team[i].y / row_pitch) * layer : 0.0;
-    p.relays = w.follower_start[i + 1] > w.follower_start[i];
-    p.waypoints = w.waypoints.data();  // moving World keeps the vector's buffer
-    p.waypoint_count = static_cast<std::int32_t>(w.waypoints.size());
-    p.depart_time_s = i == 0 ? depart : 0.0;
-    p.links = w.links.data();  // moving World keeps the vectors' buffers
-    p.team_slots = w.slot_from_team.data();
-    p.count = w.count;
+World BuildGroupWorld(const WorldDef& base, std::span<const GroupDef> groups) {
+  if (groups.empty()) throw std::invalid_argument("a group world needs a group");
+  World w;
+  w.def = base;
+  w.def.swarm.formation.clear();
+  w.def.swarm.starts.clear();
+  w.def.mission = MissionDef{};
+  std::size_t count = 0;
+  std::int32_t largest = 0;
+  for (const GroupDef& g : groups) {
+    if (g.size <= 0) throw std::invalid_argument("a group needs a UAV");
+    count += static_cast<std::size_t>(g.size);
+    largest = std::max(largest, g.size);
   }
-  // failures, in time order (ties by UAV id)
-  for (const UavFailure& f : def.faults.uav_failures) {
-    w.failures.push_back({static_cast<std::int64_t>(std::ceil(f.at / def.sim.dt - 1e-9)), f.uav});
+  if (count > static_cast<std::size_t>(INT32_MAX / 2)) throw std::invalid_argument("too many UAVs");
+  w.count = static_cast<std::int32_t>(count);
+  w.def.swarm.count = w.count;
+
+  // the lattice layout of the largest group; a smaller group is its prefix
+  const auto largest_n = static_cast<std::size_t>(largest);
+  std::vector<core::FormationLink> group_links(largest_n);
+  core::LatticeFormation(largest, group_links.data());
+  std::vector<Vec3> group_slots(largest_n);
+  std::vector<std::int32_t> scratch(largest_n);
+  core::SlotPositions(largest, group_links.data(), base.swarm.spacing, base.swarm.half_angle_deg * core::kPi / 180.0,
+                      group_slots.data(), scratch.data());
+
+  w.links.resize(count);
+  w.slot_from_team.resize(count);
+  w.starts.resize(count);
+  w.team_of.resize(count);
+  w.team_leader.resize(groups.size());
+  w.team_waypoint_start.resize(groups.size() + 1);
+  w.waypoints.resize(groups.size());
+  w.team_depart_s.assign(groups.size(), 0.0);
+  std::size_t first = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(groups[g].size); ++k) {
+      core::FormationLink link = group_links[k];
+      if (link.leader >= 0) link.leader += static_cast<std::int32_t>(first);
+      w.links[first + k] = link;
+      w.slot_from_team[first + k] = group_slots[k];
+      w.starts[first + k] = groups[g].leader_start + group_slots[k];
+      w.team_of[first + k] = static_cast<std::int32_t>(g);
+    }
+    w.team_leader[g] = static_cast<std::int32_t>(first);
+    w.team_waypoint_start[g] = static_cast<std::int32_t>(g);
+    w.waypoints[g] = groups[g].goal;
+    first += static_cast<std::size_t>(groups[g].size);
   }
-  std::sort(w.failures.begin(), w.failures.end(),
-            [](const auto& a, const auto& b) { return a.step != b.step ? a.step < b.step : a.uav < b.uav; });
-  for (const IndividualGoal& g : def.mission.individual) {
-    core::ControllerParams& p = w.params[static_cast<std::size_t>(g.uav)];
-    p.has_individual_goal = true;
-    p.individual_goal = g.goal;
-  }
+  w.team_waypoint_start[groups.size()] = static_cast<std::int32_t>(groups.size());
+  FinishWorld(w);
   return w;
 }
 

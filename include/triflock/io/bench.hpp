@@ -4,8 +4,10 @@
 
 #include <cstdint>
 #include <ostream>
+#include <vector>
 
 #include "triflock/sim/config.hpp"
+#include "triflock/sim/world.hpp"
 
 namespace triflock::io {
 
@@ -13,12 +15,20 @@ struct BenchOptions {
   std::int64_t uavs = 1000;
   std::int64_t obstacles = 1000;
   std::int64_t steps = 200;
-  int threads = 1;
+  int threads = 0;  // 0 = every hardware thread
   std::uint64_t seed = 1;
 };
 
-// The synthetic world: a lattice team flying across a seeded pillar forest.
-sim::WorldDef BenchWorld(const BenchOptions& options);
+// The synthetic world: independent triangle groups of three, each with its own
+// goal, on a jittered square lattice in a seeded forest of full-height square
+// pillars filling 5% of the arena's volume (docs/benchmarks.md).
+struct BenchWorldDef {
+  sim::WorldDef base;                  // arena, obstacles, every default of scenario format 1
+  std::vector<sim::GroupDef> groups;   // ceil(uavs / 3) groups; the last has the remainder
+  double pillar_size_m = 0.0;          // side of every pillar
+};
+BenchWorldDef MakeBenchWorld(const BenchOptions& options);
+sim::World BuildBenchWorld(const BenchOptions& options);
 
 // Runs the benchmark; returns the process exit status.
 int RunBench(const BenchOptions& options, std::ostream& out);

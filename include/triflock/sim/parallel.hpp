@@ -4,11 +4,10 @@
 // thread.
 #pragma once
 
-#include <condition_variable>
+#include <atomic>
 #include <cstdint>
-#include <type_traits>
-#include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace triflock::sim {
@@ -22,30 +21,44 @@ class ThreadPool {
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
 
-  // Calls fn(begin, end) over [0, n) in contiguous chunks, on every thread;
-  // returns when all chunks are done. Small loops run on the calling thread.
-  // Never allocates (the callable is passed by reference, not wrapped).
+  // Calls fn(begin, end, thread) over [0, n) in contiguous chunks, one per
+  // thread (thread 0 is the caller); returns when all chunks are done. Loops
+  // shorter than `min_per_thread` items a thread run on the calling thread
+  // alone. Never allocates (the callable is passed by reference).
   template <class Fn>
-  void For(std::int64_t n, Fn&& fn) {
-    Run(n, [](void* f, std::int64_t b, std::int64_t e) { (*static_cast<std::remove_reference_t<Fn>*>(f))(b, e); },
+  void ForThreads(std::int64_t n, std::int64_t min_per_thread, Fn&& fn) {
+    Run(n, min_per_thread,
+        [](void* f, std::int64_t b, std::int64_t e, int t) { (*static_cast<std::remove_reference_t<Fn>*>(f))(b, e, t); },
         static_cast<void*>(&fn));
   }
+  // The same without the thread index, with the default threshold.
+  template <class Fn>
+  void For(std::int64_t n, Fn&& fn) {
+    ForThreads(n, kMinPerThread, [&fn](std::int64_t b, std::int64_t e, int) { fn(b, e); });
+  }
+
+  // How many chunks a loop of n items is split into (1 = serial).
+  int ChunksFor(std::int64_t n, std::int64_t min_per_thread) const {
+    return (size() == 1 || n < min_per_thread * 2) ? 1 : size();
+  }
+
+  static constexpr std::int64_t kMinPerThread = 256;  // below this, threading costs more than it saves
 
  private:
-  using Job = void (*)(void*, std::int64_t, std::int64_t);
-  void Run(std::int64_t n, Job job, void* context);
+  using Job = void (*)(void*, std::int64_t, std::int64_t, int);
+  void Run(std::int64_t n, std::int64_t min_per_thread, Job job, void* context);
   void Work(int index);
 
   std::vector<std::thread> workers_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::condition_variable done_;
+  // the job being run: written by the caller before `generation_` is bumped
   Job job_ = nullptr;
   void* context_ = nullptr;
   std::int64_t n_ = 0;
-  std::uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  int chunks_ = 1;
+  // workers spin briefly on `generation_`, then sleep on it (futex)
+  alignas(64) std::atomic<std::uint64_t> generation_{0};
+  alignas(64) std::atomic<int> pending_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace triflock::sim

@@ -77,10 +77,24 @@ struct StepSummary {
   std::int64_t messages_sent = 0;  // this step
 };
 
+// Time spent in each part of Simulation::Step, in seconds summed over the
+// threads (with one thread: wall time). `index` is the UAV grid rebuilt every
+// step, `metrics` everything Observe does besides it.
+struct PhaseSeconds {
+  double index = 0.0;
+  double sense = 0.0;
+  double control = 0.0;
+  double radio = 0.0;
+  double integrate = 0.0;
+  double metrics = 0.0;
+  double total() const { return index + sense + control + radio + integrate + metrics; }
+};
+
 class Simulation {
  public:
   // threads: 0 = every hardware thread. Outputs are identical for any count.
   Simulation(const World& world, int threads, std::unique_ptr<SwarmController> controller = MakeEpbhaSwarm());
+  ~Simulation();
 
   void Step();
   // every UAV reached its goal, or the time is up
@@ -90,6 +104,7 @@ class Simulation {
   const World& world() const { return world_; }
   std::int64_t step() const { return step_; }
   double time() const { return static_cast<double>(step_) * world_.def.sim.dt; }
+  int threads() const { return pool_.size(); }
 
   // hot per-UAV state, structure of arrays (count entries each)
   const std::vector<double>& x() const { return x_; }
@@ -98,22 +113,27 @@ class Simulation {
   const std::vector<core::Mode>& modes() const { return mode_; }
   const std::vector<std::uint8_t>& sensor_bits() const { return sensor_bits_; }  // bit d: sensor d active
   const std::vector<std::uint8_t>& following() const { return following_; }    // 1 while in formation
-  const std::vector<std::int32_t>& leaders() const { return leader_; }         // followed UAV, -1 for none
+  // the UAV each one's controller follows now (-1: it leads its team); in
+  // formation while following()
+  const std::vector<std::int32_t>& leaders() const { return leader_; }
   const std::vector<std::uint8_t>& failed() const { return failed_; }
-  const std::vector<core::SensorReadings>& readings() const { return readings_; }
 
   const StepSummary& last_summary() const { return summary_; }
   // events of the last step (cleared by the next one)
   const std::vector<Event>& events() const { return events_; }
   Metrics metrics() const;
+  // time spent so far in each phase of Step
+  const PhaseSeconds& phase_seconds() const { return phase_total_; }
 
  private:
-  void Sense();
-  void Think();
-  void Act();
-  void Integrate();
+  struct ThreadScratch;
+  void StartFailures();
+  void SenseThinkIntegrate();
+  void Radio();
   void Observe();
+  void SweepPairs();
   void BuildUavGrid();
+  void SenseBlock(std::size_t begin, std::size_t end, core::ControllerInput* inputs, std::int64_t* dropped);
   template <class Fn>
   void ForNeighbours(std::size_t i, double radius, Fn&& fn) const;
 
@@ -123,42 +143,48 @@ class Simulation {
   std::int64_t step_ = 0;
   bool finished_ = false;
 
-  // per UAV (structure of arrays)
+  // per UAV (structure of arrays); positions are double-buffered: the next
+  // positions are written while every sensor still sees this step's
   std::vector<double> x_, y_, z_;
-  std::vector<core::SensorReadings> readings_;
+  std::vector<double> next_x_, next_y_, next_z_;
+  std::vector<core::SensorReadings> held_;   // readings between samples (sensors.rate_hz > 0 only)
   std::vector<std::uint8_t> sensor_bits_;
-  std::vector<core::ControllerInput> inputs_;
-  std::vector<core::ControllerOutput> outputs_;
   std::vector<core::Mode> mode_;
   std::vector<std::uint8_t> following_;
-  std::vector<std::int32_t> leader_;         // current leader while following, else -1
-  std::vector<std::uint8_t> failed_;
-  std::vector<double> landing_z_;            // m, where a failed UAV comes to rest
+  std::vector<std::uint8_t> flags_;          // kFlag* bits of the last controller output
+  std::vector<std::int32_t> leader_;         // the last output's leader (-1: leads its team)
+  std::vector<Vec3> slot_offset_;            // m, the last output's slot relative to that leader
+  std::vector<std::uint8_t> failed_;         // 1 once failed (faults.uav_failures): lands and stays
+  std::vector<std::int32_t> failing_now_;    // UAVs failing at this step (their outputs are replaced)
+  std::vector<double> landing_z_;            // m, where a failed UAV comes to rest (worlds with failures)
   std::size_t next_failure_ = 0;
-  std::vector<std::int32_t> listener_start_; // CSR of who listens to whom (count + 1)
-  std::vector<std::int32_t> listener_ids_;
   std::int32_t failed_count_ = 0;
   std::int32_t repairs_ = 0;
-  std::vector<std::uint32_t> dropped_;       // readings lost to dropout, per UAV
+  std::int64_t readings_dropped_ = 0;
+  std::vector<ThreadScratch> scratch_;       // one per thread
 
-  // radio
-  struct Pending {
-    std::int64_t deliver_step;
-    std::int32_t receiver;
-    core::Message message;
-  };
-  static constexpr int kInboxCapacity = 4;
-  std::vector<Pending> in_flight_;            // FIFO from in_flight_head_ (constant latency keeps it ordered)
-  std::size_t in_flight_head_ = 0;
-  std::vector<core::Message> inbox_;         // count x kInboxCapacity
-  std::vector<std::uint8_t> inbox_count_;
-  std::int64_t inbox_overflow_ = 0;
+  // radio: this step's outgoing message of each UAV, and each UAV's mailbox
+  // for the next latency_steps steps (slot = delivery step mod latency_steps):
+  // a UAV listens to one leader, which sends at most once a step, so it
+  // receives at most one message a step
+  std::vector<std::uint8_t> sending_;
+  std::vector<core::Message> outbox_;
+  std::vector<core::Message> mailbox_;       // latency_steps x count
+  std::vector<std::uint8_t> mail_full_;      // latency_steps x count
 
-  // UAV hash grid, rebuilt every step
-  std::vector<std::int32_t> grid_start_;     // table + 1
-  std::vector<std::int32_t> grid_ids_;
-  std::vector<std::uint32_t> grid_bucket_;   // per UAV
-  std::uint32_t grid_mask_ = 0;
+  // UAV grid, rebuilt every step: dense over the arena, cells sorted row-major
+  Vec3 grid_origin_;
+  double grid_inv_cell_[3] = {1.0, 1.0, 1.0};  // 0 for an axis that is not divided
+  std::int32_t grid_dims_[3] = {1, 1, 1};
+  std::vector<std::int32_t> grid_start_;     // cells + 1
+  std::vector<std::int32_t> grid_ids_;       // UAV ids by cell
+
+  // what each UAV's sensors can see at the positions the metrics measured
+  // last (the next step senses at the same positions): an arena face or a
+  // box within range (kNear* bits, its own), another UAV within range (set by
+  // whichever thread found the pair). Sensing skips what cannot be seen.
+  std::vector<std::uint8_t> near_static_;
+  std::vector<std::uint8_t> near_uav_;
 
   // metrics accumulators
   std::vector<double> path_length_;
@@ -166,12 +192,12 @@ class Simulation {
   std::vector<std::uint8_t> touching_obstacle_;
   std::vector<std::uint64_t> touching_pairs_;  // sorted i * count + j, i < j
   std::vector<std::uint64_t> touching_now_;    // this step's pairs (reused storage)
-  std::vector<double> narrow_first_, narrow_last_;
-  std::vector<std::uint8_t> in_narrow_;
-  std::vector<std::uint8_t> goal_reached_;
+  std::vector<std::int32_t> narrow_first_, narrow_last_;  // steps, -1 for never
+  std::vector<std::uint8_t> observed_;       // kSeen* bits: narrow, goal reached, team goal
   std::vector<core::Mode> reported_mode_;    // last mode written as an event
   std::vector<core::Mode> current_mode_;
-  std::vector<std::int64_t> mode_since_;     // step the current mode began
+  std::vector<std::int32_t> mode_since_;     // step the current mode began
+  std::vector<double> formation_block_sq_;   // per fixed block of UAVs: sums independent of the threads
   std::optional<double> min_separation_;
   double min_clearance_ = 1e300;
   double formation_sq_sum_ = 0.0;
@@ -184,11 +210,14 @@ class Simulation {
   std::int64_t step_messages_ = 0;
   std::optional<double> time_to_goal_;
   std::optional<double> completion_time_;
-  bool team_dissolved_ = false;
+  std::int32_t teams_at_goal_ = 0;
+  std::vector<std::uint8_t> team_at_goal_;   // per team
   std::int32_t reached_count_ = 0;
+  std::int32_t follower_count_ = 0;
 
   StepSummary summary_;
   std::vector<Event> events_;
+  PhaseSeconds phase_total_;
 };
 
 // Counter-based uniform random number in [0, 1) from a seed and three ids:

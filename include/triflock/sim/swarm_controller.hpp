@@ -18,8 +18,8 @@ class SwarmController {
   virtual ~SwarmController() = default;
   // Called once before the first step, with every UAV hovering at its start.
   virtual void Init(const World& world) = 0;
-  // Ticks UAVs [begin, end). Must read only inputs[begin..end) and write only
-  // outputs[begin..end) and those UAVs' own memory: ranges run in parallel.
+  // Ticks UAVs [begin, end): inputs[k] and outputs[k] belong to UAV begin + k.
+  // Must touch only those UAVs' own memory: ranges run in parallel.
   virtual void Step(const World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
                     core::ControllerOutput* outputs) = 0;
   // Faulty sensor readings the controllers have seen and ignored, in total.

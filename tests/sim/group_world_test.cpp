@@ -1,0 +1,177 @@
+// Worlds of many independent teams (the `triflock bench` world): layout, each
+// team's own goal, and bit-identical results for any number of threads.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "triflock/io/bench.hpp"
+#include "triflock/sim/simulation.hpp"
+#include "triflock/sim/world.hpp"
+
+namespace triflock::sim {
+namespace {
+
+WorldDef OpenArena() {
+  WorldDef def;
+  def.name = "groups";
+  def.arena = {{-5, -10, 0}, {20, 10, 3}};
+  def.sim.max_time = 60;
+  return def;
+}
+
+TEST(GroupWorld, TrianglesOfThreeWithTheirOwnLeadersAndGoals) {
+  const std::vector<GroupDef> groups = {{{0, -5, 1.2}, {10, -5, 1.2}, 3},
+                                        {{0, 0, 1.2}, {12, 2, 1.5}, 3},
+                                        {{0, 5, 1.2}, {8, 6, 1.0}, 2}};
+  const World world = BuildGroupWorld(OpenArena(), groups);
+  ASSERT_EQ(world.count, 8);
+  ASSERT_EQ(world.team_count(), 3);
+  EXPECT_EQ(world.team_leader, (std::vector<std::int32_t>{0, 3, 6}));
+  for (std::int32_t root : world.team_leader) EXPECT_EQ(world.links[static_cast<std::size_t>(root)].leader, -1);
+  EXPECT_EQ(world.links[1].leader, 0);
+  EXPECT_EQ(world.links[2].leader, 0);
+  EXPECT_EQ(world.links[4].leader, 3);
+  EXPECT_EQ(world.links[7].leader, 6);
+  // followers start on their slots behind their own leader
+  EXPECT_EQ(world.starts[4], world.starts[3] + world.slot_offset_of_side[static_cast<int>(world.links[4].side)]);
+  // each UAV's parameters carry its team's goal
+  EXPECT_EQ(world.Params(3).waypoints[0], (Vec3{12, 2, 1.5}));
+  EXPECT_EQ(world.Params(4).waypoints[0], (Vec3{12, 2, 1.5}));
+  EXPECT_EQ(world.Params(7).waypoints[0], (Vec3{8, 6, 1.0}));
+  EXPECT_EQ(world.Params(0).leader, -1);
+  EXPECT_TRUE(world.Params(0).relays);
+  EXPECT_FALSE(world.Params(1).relays);
+}
+
+TEST(GroupWorld, EveryTeamReachesItsOwnGoal) {
+  const std::vector<GroupDef> groups = {{{0, -5, 1.2}, {6, -5, 1.2}, 3}, {{0, 3, 1.2}, {5, 4, 1.2}, 3}};
+  const World world = BuildGroupWorld(OpenArena(), groups);
+  Simulation sim(world, 1);
+  std::vector<std::int32_t> team_goals;
+  while (!sim.Finished()) {
+    sim.Step();
+    for (const Event& e : sim.events()) {
+      if (e.type == Event::Type::kTeamGoal) team_goals.push_back(e.uav);
+    }
+  }
+  const Metrics m = sim.metrics();
+  EXPECT_TRUE(m.success);
+  EXPECT_EQ(m.goals_reached, 6);
+  ASSERT_TRUE(m.time_to_goal_s.has_value());  // when the last team got there
+  EXPECT_EQ(team_goals.size(), 2u);
+  const double d0 = std::hypot(sim.x()[0] - 6.0, sim.y()[0] + 5.0);
+  const double d3 = std::hypot(sim.x()[3] - 5.0, sim.y()[3] - 4.0);
+  EXPECT_LE(d0, 0.11);
+  EXPECT_LE(d3, 0.11);
+}
+
+// Everything a step produces, bit for bit.
+struct Trace {
+  std::vector<double> x, y, z;
+  std::vector<core::Mode> modes;
+  std::vector<std::uint8_t> sensors, following;
+  std::vector<Event> events;
+  std::vector<StepSummary> summaries;
+};
+
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+Trace Fly(const World& world, int threads, int steps) {
+  Simulation sim(world, threads);
+  Trace t;
+  for (int s = 0; s < steps && !sim.Finished(); ++s) {
+    sim.Step();
+    t.events.insert(t.events.end(), sim.events().begin(), sim.events().end());
+    t.summaries.push_back(sim.last_summary());
+  }
+  t.x = sim.x();
+  t.y = sim.y();
+  t.z = sim.z();
+  t.modes = sim.modes();
+  t.sensors = sim.sensor_bits();
+  t.following = sim.following();
+  const Metrics m = sim.metrics();
+  t.summaries.push_back({m.sim_time_s, m.min_separation_m, m.formation_error_rms_m, m.formation_error_max_m,
+                         m.messages_sent + 1000000 * m.messages_delivered});
+  t.summaries.push_back({m.path_length_mean_m, m.min_clearance_m, m.follower_wait_mean_s, m.path_length_max_m,
+                         m.collisions_uav_obstacle + 1000 * m.collisions_uav_uav});
+  return t;
+}
+
+void ExpectSame(const Trace& a, const Trace& b) {
+  EXPECT_TRUE(SameBits(a.x, b.x));
+  EXPECT_TRUE(SameBits(a.y, b.y));
+  EXPECT_TRUE(SameBits(a.z, b.z));
+  EXPECT_EQ(a.modes, b.modes);
+  EXPECT_EQ(a.sensors, b.sensors);
+  EXPECT_EQ(a.following, b.following);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].t, b.events[i].t);
+    EXPECT_EQ(a.events[i].type, b.events[i].type);
+    EXPECT_EQ(a.events[i].uav, b.events[i].uav);
+    EXPECT_EQ(a.events[i].other, b.events[i].other);
+    EXPECT_EQ(a.events[i].mode, b.events[i].mode);
+  }
+  ASSERT_EQ(a.summaries.size(), b.summaries.size());
+  for (std::size_t i = 0; i < a.summaries.size(); ++i) {
+    const StepSummary& p = a.summaries[i];
+    const StepSummary& q = b.summaries[i];
+    EXPECT_EQ(std::memcmp(&p.t, &q.t, sizeof p.t), 0) << i;
+    EXPECT_EQ(p.min_separation_m, q.min_separation_m) << i;
+    EXPECT_EQ(std::memcmp(&p.formation_error_rms_m, &q.formation_error_rms_m, sizeof(double)), 0) << i;
+    EXPECT_EQ(std::memcmp(&p.formation_error_max_m, &q.formation_error_max_m, sizeof(double)), 0) << i;
+    EXPECT_EQ(p.messages_sent, q.messages_sent) << i;
+  }
+}
+
+TEST(GroupWorldDeterminism, BenchWorldIsBitIdenticalForOneTwoAndThreeThreads) {
+  // the `triflock bench` world, large enough that every loop is really split
+  io::BenchOptions options;
+  options.uavs = 6000;
+  options.obstacles = 600;
+  const World world = io::BuildBenchWorld(options);
+  const Trace one = Fly(world, 1, 150);
+  const Trace two = Fly(world, 2, 150);
+  const Trace three = Fly(world, 3, 150);
+  ExpectSame(one, two);
+  ExpectSame(one, three);
+  // and it was a real flight: UAVs avoided pillars and one another, and talked
+  std::size_t avoiding = 0;
+  for (core::Mode m : one.modes) avoiding += (m == core::Mode::kAvoidEasy || m == core::Mode::kAvoidMedium ||
+                                              m == core::Mode::kAvoidHard);
+  EXPECT_GT(avoiding, 0u);
+  EXPECT_GT(one.summaries.back().t, 0.0);
+}
+
+TEST(BenchWorld, FivePercentPillarsAndClearStarts) {
+  io::BenchOptions options;
+  options.uavs = 3001;  // the last group has the remainder
+  options.obstacles = 500;
+  const io::BenchWorldDef def = io::MakeBenchWorld(options);
+  ASSERT_EQ(def.groups.size(), 1001u);
+  EXPECT_EQ(def.groups.back().size, 1);
+  const World world = BuildGroupWorld(def.base, def.groups);
+  EXPECT_EQ(world.count, 3001);
+  const Vec3 size = world.def.arena.max - world.def.arena.min;
+  double volume = 0.0;
+  for (const Box& b : world.def.obstacles) volume += (b.max.x - b.min.x) * (b.max.y - b.min.y) * (b.max.z - b.min.z);
+  EXPECT_NEAR(volume / (size.x * size.y * size.z), 0.05, 1e-9);
+  EXPECT_EQ(world.def.obstacles.size(), 500u);
+  // no UAV starts within sensing reach of a pillar's side
+  for (const Vec3& p : world.starts) {
+    for (const Box& b : world.def.obstacles) {
+      const double gx = std::max({b.min.x - p.x, 0.0, p.x - b.max.x});
+      const double gy = std::max({b.min.y - p.y, 0.0, p.y - b.max.y});
+      ASSERT_GT(gx * gx + gy * gy, 0.59 * 0.59);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace triflock::sim
