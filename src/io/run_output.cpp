@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "triflock/io/number_format.hpp"
 #include "triflock/io/report.hpp"
 
 namespace triflock::io {
@@ -98,6 +99,23 @@ void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
   f.Commit();
 }
 
+char* TextBuffer::Reserve(std::size_t bytes) {
+  if (size_ + bytes > capacity_) {
+    const std::size_t capacity = std::max({size_ + bytes, 2 * capacity_, std::size_t{1} << 16});
+    std::unique_ptr<char[]> data(new char[capacity]);
+    if (size_ > 0) std::memcpy(data.get(), data_.get(), size_);
+    data_ = std::move(data);
+    capacity_ = capacity;
+  }
+  return data_.get() + size_;
+}
+
+void TextBuffer::Append(std::string_view text) {
+  char* out = Reserve(text.size());
+  if (!text.empty()) std::memcpy(out, text.data(), text.size());
+  Commit(out + text.size());
+}
+
 nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bool interrupted) {
   nlohmann::ordered_json j;
   j["success"] = m.success;
@@ -131,14 +149,14 @@ RunRecorder::RunRecorder(fs::path dir, const sim::Simulation& sim, std::string r
       trajectory_(dir_ / "trajectory.csv"),
       events_(dir_ / "events.jsonl"),
       timeseries_(dir_ / "timeseries.csv") {
-  trajectory_buffer_ = "t,id,x,y,z,mode,leader\n";
-  timeseries_buffer_ = "t,min_separation_m,formation_error_rms_m,formation_error_max_m,messages_sent\n";
+  trajectory_buffer_.Append("t,id,x,y,z,mode,leader\n");
+  timeseries_buffer_.Append("t,min_separation_m,formation_error_rms_m,formation_error_max_m,messages_sent\n");
   (void)sim;
 }
 
 void RunRecorder::FlushBuffers(bool force) {
   if (force || trajectory_buffer_.size() > kFlushBytes) {
-    trajectory_.Write(trajectory_buffer_);
+    trajectory_.Write(trajectory_buffer_.view());
     trajectory_buffer_.clear();
   }
   if (force || events_buffer_.size() > kFlushBytes) {
@@ -146,7 +164,7 @@ void RunRecorder::FlushBuffers(bool force) {
     events_buffer_.clear();
   }
   if (force || timeseries_buffer_.size() > kFlushBytes) {
-    timeseries_.Write(timeseries_buffer_);
+    timeseries_.Write(timeseries_buffer_.view());
     timeseries_buffer_.clear();
   }
 }
@@ -155,14 +173,33 @@ void RunRecorder::KeepFrame(const sim::Simulation& sim) {
   const auto n = static_cast<std::size_t>(sim.world().count);
   const sim::StepSummary& s = sim.last_summary();
   frame_t_.push_back(sim.time());
-  for (std::size_t i = 0; i < n; ++i) {
-    frame_pos_.push_back(static_cast<float>(sim.x()[i]));
-    frame_pos_.push_back(static_cast<float>(sim.y()[i]));
-    frame_pos_.push_back(static_cast<float>(sim.z()[i]));
-    frame_mode_.push_back(static_cast<std::uint8_t>(sim.modes()[i]));
-    frame_sensors_.push_back(sim.sensor_bits()[i]);
-    frame_linked_.push_back(sim.following()[i]);
+  // one frame: n positions, modes, sensor bits and links, appended in place
+  const std::size_t at = frame_mode_.size();
+  if (frame_mode_.capacity() < at + n) {
+    // room for the whole budget at once (then the frame arrays never move again)
+    const std::size_t budget = static_cast<std::size_t>(kFrameBudgetUavFrames) + n;
+    frame_pos_.reserve(3 * budget);
+    frame_mode_.reserve(budget);
+    frame_sensors_.reserve(budget);
+    frame_linked_.reserve(budget);
   }
+  frame_pos_.resize(3 * (at + n));
+  frame_mode_.resize(at + n);
+  frame_sensors_.resize(at + n);
+  frame_linked_.resize(at + n);
+  float* pos = frame_pos_.data() + 3 * at;
+  const double* xs = sim.x().data();
+  const double* ys = sim.y().data();
+  const double* zs = sim.z().data();
+  for (std::size_t i = 0; i < n; ++i) {
+    pos[3 * i] = static_cast<float>(xs[i]);
+    pos[3 * i + 1] = static_cast<float>(ys[i]);
+    pos[3 * i + 2] = static_cast<float>(zs[i]);
+  }
+  static_assert(sizeof(core::Mode) == 1);
+  std::memcpy(frame_mode_.data() + at, sim.modes().data(), n);
+  std::memcpy(frame_sensors_.data() + at, sim.sensor_bits().data(), n);
+  std::memcpy(frame_linked_.data() + at, sim.following().data(), n);
   frame_min_sep_.push_back(s.min_separation_m ? nlohmann::ordered_json(*s.min_separation_m)
                                               : nlohmann::ordered_json(nullptr));
   frame_formation_.push_back(s.formation_error_rms_m);
@@ -197,21 +234,71 @@ void RunRecorder::KeepFrame(const sim::Simulation& sim) {
 void RunRecorder::Record(const sim::Simulation& sim) {
   const auto n = static_cast<std::size_t>(sim.world().count);
   const double t = sim.time();
-  const auto& leaders = sim.leaders();
-  auto out = std::back_inserter(trajectory_buffer_);
+  const std::int32_t* leaders = sim.leaders().data();
+  const double* xs = sim.x().data();
+  const double* ys = sim.y().data();
+  const double* zs = sim.z().data();
+  const core::Mode* modes = sim.modes().data();
+  const std::uint8_t* following = sim.following().data();
+  // trajectory rows "{:.4f},{},{:.5f},{:.5f},{:.5f},{},{}" with the exact
+  // formatter; a row with a value it does not take goes through fmt
+  char prefix[kMaxNumberChars + 1];
+  char* prefix_end = WriteFixed(prefix, t, 4);
+  *prefix_end++ = ',';
+  const auto prefix_size = static_cast<std::size_t>(prefix_end - prefix);
+  constexpr std::size_t kRowChars = 3 * kMaxNumberChars + 2 * 24 + 16 + 8;
+  char* out = trajectory_buffer_.Reserve(n * (prefix_size + kRowChars));
   for (std::size_t i = 0; i < n; ++i) {
-    const int leader = leaders[i];
-    fmt::format_to(out, "{:.4f},{},{:.5f},{:.5f},{:.5f},{},{}\n", t, i, sim.x()[i], sim.y()[i], sim.z()[i],
-                   core::ModeName(sim.modes()[i]), leader);
+    const int leader = following[i] ? leaders[i] : -1;
+    const char* mode = core::ModeName(modes[i]);
+    if (!(std::fabs(xs[i]) < 0x1p40 && std::fabs(ys[i]) < 0x1p40 && std::fabs(zs[i]) < 0x1p40)) {
+      trajectory_buffer_.Commit(out);
+      const std::string row = fmt::format("{:.4f},{},{:.5f},{:.5f},{:.5f},{},{}\n", t, i, xs[i], ys[i], zs[i], mode, leader);
+      trajectory_buffer_.Append(row);
+      out = trajectory_buffer_.Reserve((n - i) * (prefix_size + kRowChars));
+      continue;
+    }
+    std::memcpy(out, prefix, prefix_size);
+    out += prefix_size;
+    out = WriteInt(out, static_cast<std::int64_t>(i));
+    *out++ = ',';
+    out = WriteFixed(out, xs[i], 5);
+    *out++ = ',';
+    out = WriteFixed(out, ys[i], 5);
+    *out++ = ',';
+    out = WriteFixed(out, zs[i], 5);
+    *out++ = ',';
+    const std::size_t mode_size = std::strlen(mode);
+    std::memcpy(out, mode, mode_size);
+    out += mode_size;
+    *out++ = ',';
+    out = WriteInt(out, leader);
+    *out++ = '\n';
   }
+  trajectory_buffer_.Commit(out);
   const sim::StepSummary& s = sim.last_summary();
-  auto ts = std::back_inserter(timeseries_buffer_);
-  if (s.min_separation_m) {
-    fmt::format_to(ts, "{:.4f},{:.6f},{:.6f},{:.6f},{}\n", t, *s.min_separation_m, s.formation_error_rms_m,
-                   s.formation_error_max_m, s.messages_sent);
+  const bool fast = std::fabs(t) < 0x1p40 && std::fabs(s.formation_error_rms_m) < 0x1p40 &&
+                    std::fabs(s.formation_error_max_m) < 0x1p40 &&
+                    (!s.min_separation_m || std::fabs(*s.min_separation_m) < 0x1p40);
+  if (fast) {
+    char* ts = timeseries_buffer_.Reserve(5 * kMaxNumberChars + 8);
+    ts = WriteFixed(ts, t, 4);
+    *ts++ = ',';
+    if (s.min_separation_m) ts = WriteFixed(ts, *s.min_separation_m, 6);
+    *ts++ = ',';
+    ts = WriteFixed(ts, s.formation_error_rms_m, 6);
+    *ts++ = ',';
+    ts = WriteFixed(ts, s.formation_error_max_m, 6);
+    *ts++ = ',';
+    ts = WriteInt(ts, s.messages_sent);
+    *ts++ = '\n';
+    timeseries_buffer_.Commit(ts);
+  } else if (s.min_separation_m) {
+    timeseries_buffer_.Append(fmt::format("{:.4f},{:.6f},{:.6f},{:.6f},{}\n", t, *s.min_separation_m,
+                                          s.formation_error_rms_m, s.formation_error_max_m, s.messages_sent));
   } else {
-    fmt::format_to(ts, "{:.4f},,{:.6f},{:.6f},{}\n", t, s.formation_error_rms_m, s.formation_error_max_m,
-                   s.messages_sent);
+    timeseries_buffer_.Append(fmt::format("{:.4f},,{:.6f},{:.6f},{}\n", t, s.formation_error_rms_m,
+                                          s.formation_error_max_m, s.messages_sent));
   }
   for (const sim::Event& e : sim.events()) {
     const auto j = EventJson(e);

@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,23 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
 // metrics.json content (SPEC section 6 names, plus triflock's extras).
 nlohmann::ordered_json MetricsJson(const sim::Metrics& metrics, double wall_time_s, bool interrupted);
 
+// A growable text buffer written to without zero-filling (the per-step files).
+class TextBuffer {
+ public:
+  // Room for `bytes` more; write there, then Commit the end of what was written.
+  char* Reserve(std::size_t bytes);
+  void Commit(const char* end) { size_ = static_cast<std::size_t>(end - data_.get()); }
+  void Append(std::string_view text);
+  std::string_view view() const { return {data_.get(), size_}; }
+  std::size_t size() const { return size_; }
+  void clear() { size_ = 0; }
+
+ private:
+  std::unique_ptr<char[]> data_;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
+};
+
 // Records a run step by step and writes its folder.
 class RunRecorder {
  public:
@@ -59,9 +78,9 @@ class RunRecorder {
   AtomicFile trajectory_;
   AtomicFile events_;
   AtomicFile timeseries_;
-  std::string trajectory_buffer_;
+  TextBuffer trajectory_buffer_;
   std::string events_buffer_;
-  std::string timeseries_buffer_;
+  TextBuffer timeseries_buffer_;
 
   // report frames, decimated in time (never in UAVs) to a fixed budget
   std::int64_t stride_ = 1;
