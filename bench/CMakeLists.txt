@@ -1,6 +1,12 @@
 find_package(benchmark REQUIRED)
-file(GLOB TRIFLOCK_BENCH_SOURCES CONFIGURE_DEPENDS *.cpp)
-if(TRIFLOCK_BENCH_SOURCES)
-  add_executable(triflock_microbench ${TRIFLOCK_BENCH_SOURCES})
-  target_link_libraries(triflock_microbench PRIVATE triflock_io benchmark::benchmark)
+# Google Benchmark microbenchmarks of the hot paths (docs/benchmarks.md)
+add_executable(triflock_microbench microbench.cpp)
+target_link_libraries(triflock_microbench PRIVATE triflock_io benchmark::benchmark)
+# replays every controller decision of the given scenarios, for callgrind
+# (tools/controller-instructions.sh); needs valgrind's client-request header
+find_path(TRIFLOCK_VALGRIND_INCLUDE valgrind/callgrind.h)
+if(TRIFLOCK_VALGRIND_INCLUDE)
+  add_executable(triflock_decision_replay decision_replay.cpp)
+  target_include_directories(triflock_decision_replay PRIVATE ${TRIFLOCK_VALGRIND_INCLUDE})
+  target_link_libraries(triflock_decision_replay PRIVATE triflock_io)
 endif()

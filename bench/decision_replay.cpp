@@ -1,0 +1,101 @@
+// triflock_decision_replay: flies scenarios, records every controller tick
+// that decides a new lattice coordinate (output.decided), then replays each
+// of those ticks alone from the same parameters, state and input. Under
+// valgrind (tools/controller-instructions.sh) every replayed tick is one
+// callgrind dump, so the instructions of each decision can be counted.
+//   triflock_decision_replay SCENARIO...   -> prints the number of decisions
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <vector>
+
+#include <valgrind/callgrind.h>
+
+#include "triflock/scenario/scenario.hpp"
+#include "triflock/sim/simulation.hpp"
+#include "triflock/sim/swarm_controller.hpp"
+#include "triflock/sim/world.hpp"
+
+namespace {
+
+using namespace triflock;
+
+struct Decision {
+  core::ControllerParams params;  // waypoints point into the world, which outlives the replay
+  core::ControllerState state;    // before the tick
+  core::ControllerInput input;
+  std::vector<core::Message> inbox;
+};
+
+// The paper's controller on every UAV, keeping a copy of each deciding tick.
+class RecordingSwarm final : public sim::SwarmController {
+ public:
+  explicit RecordingSwarm(std::vector<Decision>* out) : out_(out) {}
+  void Init(const sim::World& world) override {
+    states_.resize(static_cast<std::size_t>(world.count));
+    for (std::int32_t i = 0; i < world.count; ++i) {
+      core::ControllerInit(world.Params(i), world.starts[static_cast<std::size_t>(i)],
+                           &states_[static_cast<std::size_t>(i)]);
+    }
+  }
+  void Step(const sim::World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
+            core::ControllerOutput* outputs) override {
+    for (std::int32_t i = begin; i < end; ++i) {
+      const auto k = static_cast<std::size_t>(i - begin);
+      const core::ControllerParams params = world.Params(i);
+      core::ControllerState& state = states_[static_cast<std::size_t>(i)];
+      const core::ControllerState before = state;
+      core::ControllerStep(params, &state, inputs[k], &outputs[k]);
+      if (!outputs[k].decided) continue;
+      Decision d{params, before, inputs[k], {}};
+      d.inbox.assign(inputs[k].inbox, inputs[k].inbox + inputs[k].inbox_count);
+      out_->push_back(std::move(d));
+    }
+  }
+  std::uint64_t FaultCount() const override { return 0; }
+
+ private:
+  std::vector<Decision>* out_;
+  std::vector<core::ControllerState> states_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: triflock_decision_replay SCENARIO...\n");
+    return 2;
+  }
+  try {
+    std::vector<std::unique_ptr<sim::World>> worlds;
+    std::vector<Decision> decisions;
+    for (int a = 1; a < argc; ++a) {
+      const sim::WorldDef def = scenario::LoadScenarioFile(argv[a], {});
+      worlds.push_back(std::make_unique<sim::World>(sim::BuildWorld(def)));
+      const std::size_t before = decisions.size();
+      sim::Simulation simulation(*worlds.back(), 1, std::make_unique<RecordingSwarm>(&decisions));
+      while (!simulation.Finished()) simulation.Step();
+      std::printf("%s: %zu decisions\n", argv[a], decisions.size() - before);
+    }
+    // the replay: instrumentation starts here, and callgrind collects only
+    // inside ControllerStep (--toggle-collect); one dump per decision
+    CALLGRIND_START_INSTRUMENTATION;
+    CALLGRIND_ZERO_STATS;
+    core::ControllerOutput out;
+    std::uint64_t checksum = 0;
+    for (Decision& d : decisions) {
+      core::ControllerState state = d.state;
+      d.input.inbox = d.inbox.data();
+      core::ControllerStep(d.params, &state, d.input, &out);
+      CALLGRIND_DUMP_STATS;
+      checksum += out.decided ? 1 : 0;
+    }
+    CALLGRIND_STOP_INSTRUMENTATION;
+    std::printf("replayed %zu decisions (%llu decided again)\n", decisions.size(),
+                static_cast<unsigned long long>(checksum));
+    return checksum == decisions.size() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+}
