@@ -20,9 +20,22 @@ namespace triflock::test {
 
 namespace fs = std::filesystem;
 
+// The test process's folder under the system temp folder, removed at exit when empty.
+inline const fs::path& ScratchRoot() {
+  struct Root {
+    fs::path path;
+    ~Root() {
+      std::error_code ec;
+      fs::remove(path, ec);  // fails, and keeps it, when a failed test left files to look at
+    }
+  };
+  static const Root root{fs::temp_directory_path() / ("triflock-test-" + std::to_string(::getpid()))};
+  return root.path;
+}
+
 // A per-process scratch folder under the system temp folder.
 inline fs::path ScratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("triflock-test-" + std::to_string(::getpid())) / name;
+  const fs::path dir = ScratchRoot() / name;
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   return dir;
