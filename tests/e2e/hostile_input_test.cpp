@@ -19,7 +19,9 @@ namespace triflock::test {
 namespace {
 
 const fs::path kCorpus = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "invalid";
-constexpr double kAnswerWithin = 1.0;  // s, release binary; a guard against hangs, not a benchmark
+// s: a guard against hangs, not a benchmark (the sub-second answer is measured on an idle machine;
+// ctest runs this beside other heavy tests on two cores)
+constexpr double kAnswerWithin = 5.0;
 
 std::vector<fs::path> CorpusFiles() {
   std::vector<fs::path> files;
