@@ -19,14 +19,13 @@ ObstacleIndex::ObstacleIndex(std::vector<Box> boxes, const ArenaDef& arena, doub
   // cells about the sensing reach, coarser when the arena would need too many
   cell_ = std::max(reach, 1e-3);
   for (;;) {
-    std::int64_t total = 1;
-    for (int a = 0; a < 3; ++a) {
-      dims_[a] = static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell_)));
-      total *= dims_[a];
-    }
-    if (total <= budget) break;
+    // counted in double first: a huge arena must not overflow the integers
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) total *= std::max(1.0, std::ceil(size[a] / cell_));
+    if (total <= static_cast<double>(budget)) break;
     cell_ *= 1.25;
   }
+  for (int a = 0; a < 3; ++a) dims_[a] = static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell_)));
   inv_cell_ = 1.0 / cell_;
   const std::int64_t cells = std::int64_t{dims_[0]} * dims_[1] * dims_[2];
   start_.assign(static_cast<std::size_t>(cells) + 1, 0);
