@@ -5,7 +5,7 @@
 // on-board flight controller:
 //   ControllerStep(params, state, input, output)
 // `params` never changes during a flight; `state` is the only memory (a few
-// dozen bytes, no pointers into it are kept); `input` carries this tick's
+// hundred bytes, no pointers into it are kept); `input` carries this tick's
 // position estimate, the six proximity readings and the received messages.
 // No heap, no exceptions, no I/O, no clock, no globals.
 #pragma once
