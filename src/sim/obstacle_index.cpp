@@ -7,7 +7,7 @@ namespace triflock::sim {
 
 namespace {
 constexpr std::int64_t kMinCells = std::int64_t{1} << 16;  // small worlds: cells of the reach
-constexpr std::int64_t kCellsPerBox = 8;                   // large worlds: cells grow with the boxes
+constexpr std::int64_t kCellsPerBox = 32;                  // large worlds: cells grow with the boxes
 constexpr std::int64_t kMaxCells = std::int64_t{1} << 22;  // bounds the index's memory
 }  // namespace
 
@@ -27,6 +27,20 @@ ObstacleIndex::ObstacleIndex(std::vector<Box> boxes, const ArenaDef& arena, doub
   }
   for (int a = 0; a < 3; ++a) dims_[a] = static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell_)));
   inv_cell_ = 1.0 / cell_;
+  // boxes in the order of their cells (row-major, by the cell of the box's
+  // centre): boxes near each other in space are near each other in memory,
+  // as are the UAVs that fly past them (ids are this index's own)
+  {
+    std::vector<std::pair<std::int64_t, std::size_t>> order(boxes_.size());
+    for (std::size_t i = 0; i < boxes_.size(); ++i) {
+      const Box& b = boxes_[i];
+      order[i] = {CellOf(Vec3{0.5 * (b.min.x + b.max.x), 0.5 * (b.min.y + b.max.y), 0.5 * (b.min.z + b.max.z)}), i};
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Box> sorted(boxes_.size());
+    for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = boxes_[order[i].second];
+    boxes_ = std::move(sorted);
+  }
   const std::int64_t cells = std::int64_t{dims_[0]} * dims_[1] * dims_[2];
   start_.assign(static_cast<std::size_t>(cells) + 1, 0);
   // two passes (count, fill) over each box's reach-expanded cell range; the

@@ -59,9 +59,10 @@ constexpr std::uint8_t kFlagRepaired = 8;
 // failed_: failed at an earlier step, or failing at this one
 constexpr std::uint8_t kFailed = 1;
 constexpr std::uint8_t kFailing = 2;
-// observed_: what the metrics have already seen
+// Watch::seen: what the metrics have already seen
 constexpr std::uint8_t kSeenNarrow = 1;
 constexpr std::uint8_t kSeenGoal = 2;
+constexpr std::uint8_t kSeenTouching = 4;  // touching an obstacle
 // near_static_: an arena face or a box within sensing range
 constexpr std::uint8_t kNearFace = 1;
 constexpr std::uint8_t kNearBox = 2;
@@ -201,13 +202,9 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
 
   path_length_.assign(n, 0.0);
   wait_time_.assign(n, 0.0);
-  touching_obstacle_.assign(n, 0);
   narrow_first_.assign(n, -1);
   narrow_last_.assign(n, -1);
-  observed_.assign(n, 0);
-  reported_mode_.assign(n, Mode::kWait);
-  current_mode_.assign(n, Mode::kWait);
-  mode_since_.assign(n, 0);
+  watch_.assign(n, Watch{});
   formation_block_sq_.assign((n + kObserveBlock - 1) / kObserveBlock, 0.0);
   controller_->Init(world_);
   events_.reserve(64);
@@ -242,8 +239,8 @@ void Simulation::StartFailures() {
     }
     landing_z_[i] = std::min(z_[i], rest + world_.def.uav.radius);
     events_.push_back({t, Event::Type::kFailure, static_cast<std::int32_t>(i), -1, Mode::kFailed});
-    if (observed_[i] & kSeenGoal) {
-      observed_[i] = static_cast<std::uint8_t>(observed_[i] & ~kSeenGoal);
+    if (watch_[i].seen & kSeenGoal) {
+      watch_[i].seen = static_cast<std::uint8_t>(watch_[i].seen & ~kSeenGoal);
       --reached_count_;
     }
   }
@@ -284,7 +281,18 @@ void Simulation::BuildUavGrid() {
     start[c] = sum;
   }
   start[cells] = sum;
-  for (std::size_t i = n; i-- > 0;) grid_ids_[static_cast<std::size_t>(--start[cell_of(i)])] = static_cast<std::int32_t>(i);
+  // the positions too, in cell order, for the pair sweep: they go into the
+  // next-position buffers, free until the next step integrates into them
+  double* sx = next_x_.data();
+  double* sy = next_y_.data();
+  double* sz = next_z_.data();
+  for (std::size_t i = n; i-- > 0;) {
+    const auto k = static_cast<std::size_t>(--start[cell_of(i)]);
+    grid_ids_[k] = static_cast<std::int32_t>(i);
+    sx[k] = x_[i];
+    sy[k] = y_[i];
+    sz[k] = z_[i];
+  }
 }
 
 template <class Fn>
@@ -547,9 +555,10 @@ void Simulation::SweepPairs() {
     ThreadScratch& s = scratch_[static_cast<std::size_t>(thread)];
     const std::int32_t* ids = grid_ids_.data();
     const std::int32_t* start = grid_start_.data();
-    const double* xs = x_.data();
-    const double* ys = y_.data();
-    const double* zs = z_.data();
+    // positions in cell order (BuildUavGrid): runs of cells are runs of memory
+    const double* xs = next_x_.data();
+    const double* ys = next_y_.data();
+    const double* zs = next_z_.data();
     std::uint8_t* near = near_uav_.data();
     double min_sep2 = s.min_sep2;  // over every candidate pair; only meaningful when <= r2
     auto pair = [&](std::size_t i, std::size_t j, double d2) {
@@ -560,18 +569,19 @@ void Simulation::SweepPairs() {
         std::atomic_ref<std::uint8_t>(near[j]).store(1, std::memory_order_relaxed);
       }
     };
-    auto visit = [&](std::size_t i, std::int32_t from, std::int32_t to) {
-      const double px = xs[i];
-      const double py = ys[i];
-      const double pz = zs[i];
+    auto visit = [&](std::int32_t at, std::int32_t from, std::int32_t to) {
+      const double px = xs[at];
+      const double py = ys[at];
+      const double pz = zs[at];
       for (std::int32_t k = from; k < to; ++k) {
-        const auto j = static_cast<std::size_t>(ids[k]);
-        const double ex = xs[j] - px;
-        const double ey = ys[j] - py;
-        const double ez = zs[j] - pz;
+        const double ex = xs[k] - px;
+        const double ey = ys[k] - py;
+        const double ez = zs[k] - pz;
         const double d2 = ex * ex + ey * ey + ez * ez;
         min_sep2 = std::min(min_sep2, d2);
-        if (d2 < contact2 || (see_uavs && d2 <= sense2)) pair(i, j, d2);
+        if (d2 < contact2 || (see_uavs && d2 <= sense2)) {
+          pair(static_cast<std::size_t>(ids[at]), static_cast<std::size_t>(ids[k]), d2);
+        }
       }
     };
     for (std::int64_t row = first_row; row < last_row; ++row) {
@@ -604,9 +614,8 @@ void Simulation::SweepPairs() {
           for (std::int32_t yy = std::max(y - 1, 0); yy <= std::min(y + 1, dy - 1); ++yy) add_row(z + 1, yy);
         }
         for (std::int32_t k = a; k < b; ++k) {
-          const auto i = static_cast<std::size_t>(ids[k]);
-          visit(i, k + 1, b);
-          for (int r = 0; r < runs; ++r) visit(i, run_from[r], run_to[r]);
+          visit(k, k + 1, b);
+          for (int r = 0; r < runs; ++r) visit(k, run_from[r], run_to[r]);
         }
       }
     }
@@ -677,11 +686,12 @@ void Simulation::Observe() {
         }
         const bool touching_now =
             !fallen && (faces < radius || (box_d2 < radius2_margin && std::sqrt(box_d2) < radius));
-        if (touching_now && !touching_obstacle_[i]) {
+        Watch w = watch_[i];
+        if (touching_now && !(w.seen & kSeenTouching)) {
           ++s.collisions_obstacle;
           s.events.push_back({t, Event::Type::kCollisionObstacle, static_cast<std::int32_t>(i), -1, mode_[i]});
         }
-        touching_obstacle_[i] = touching_now ? 1 : 0;
+        w.seen = static_cast<std::uint8_t>(touching_now ? (w.seen | kSeenTouching) : (w.seen & ~kSeenTouching));
 
         if (following_[i]) {
           const auto l = static_cast<std::size_t>(leader_[i]);
@@ -696,10 +706,10 @@ void Simulation::Observe() {
 
         const std::uint8_t flags = flags_[i];
         const bool narrow = flags & kFlagNarrow;
-        if (narrow != static_cast<bool>(observed_[i] & kSeenNarrow)) {
+        if (narrow != static_cast<bool>(w.seen & kSeenNarrow)) {
           s.events.push_back({t, narrow ? Event::Type::kNarrowEnter : Event::Type::kNarrowExit,
                               static_cast<std::int32_t>(i), -1, mode_[i]});
-          observed_[i] = static_cast<std::uint8_t>(narrow ? (observed_[i] | kSeenNarrow) : (observed_[i] & ~kSeenNarrow));
+          w.seen = static_cast<std::uint8_t>(narrow ? (w.seen | kSeenNarrow) : (w.seen & ~kSeenNarrow));
         }
         if (narrow) {
           if (narrow_first_[i] < 0) narrow_first_[i] = static_cast<std::int32_t>(step_);
@@ -710,21 +720,23 @@ void Simulation::Observe() {
           ++s.repairs;
           s.events.push_back({t, Event::Type::kRepair, static_cast<std::int32_t>(i), leader_[i], mode_[i]});
         }
-        if ((flags & kFlagGoal) && !(observed_[i] & kSeenGoal) && !fallen) {
-          observed_[i] |= kSeenGoal;
+        if ((flags & kFlagGoal) && !(w.seen & kSeenGoal) && !fallen) {
+          w.seen |= kSeenGoal;
           ++s.reached;
           s.events.push_back({t, Event::Type::kGoalReached, static_cast<std::int32_t>(i), -1, mode_[i]});
         }
 
         // mode events, debounced so a one-step hover between moves is not an event
-        if (mode_[i] != current_mode_[i]) {
-          current_mode_[i] = mode_[i];
-          mode_since_[i] = static_cast<std::int32_t>(step_);
-        } else if (current_mode_[i] != reported_mode_[i] && step_ - mode_since_[i] >= kModeDebounceSteps) {
-          reported_mode_[i] = current_mode_[i];
-          s.events.push_back({static_cast<double>(mode_since_[i]) * dt, Event::Type::kMode, static_cast<std::int32_t>(i),
-                              -1, current_mode_[i]});
+        const Mode mode = mode_[i];
+        if (mode != w.current) {
+          w.current = mode;
+          w.mode_since = static_cast<std::int32_t>(step_);
+        } else if (w.current != w.reported && step_ - w.mode_since >= kModeDebounceSteps) {
+          w.reported = w.current;
+          s.events.push_back({static_cast<double>(w.mode_since) * dt, Event::Type::kMode, static_cast<std::int32_t>(i),
+                              -1, w.current});
         }
+        watch_[i] = w;
 
         // a team's goal: its leader (planned, or promoted) dissolves the
         // formation; the first in id order counts (merged below)

@@ -26,6 +26,7 @@ class ObstacleIndex {
     const auto c = static_cast<std::size_t>(CellOf(p));
     return {ids_.data() + start_[c], static_cast<std::size_t>(start_[c + 1] - start_[c])};
   }
+  // the boxes, in the index's own order (ids of Near)
   const std::vector<Box>& boxes() const { return boxes_; }
   double cell_m() const { return cell_; }
   std::size_t cell_count() const { return start_.empty() ? 0 : start_.size() - 1; }

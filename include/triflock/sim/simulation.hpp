@@ -189,14 +189,17 @@ class Simulation {
   // metrics accumulators
   std::vector<double> path_length_;
   std::vector<double> wait_time_;
-  std::vector<std::uint8_t> touching_obstacle_;
   std::vector<std::uint64_t> touching_pairs_;  // sorted i * count + j, i < j
   std::vector<std::uint64_t> touching_now_;    // this step's pairs (reused storage)
   std::vector<std::int32_t> narrow_first_, narrow_last_;  // steps, -1 for never
-  std::vector<std::uint8_t> observed_;       // kSeen* bits: narrow, goal reached, team goal
-  std::vector<core::Mode> reported_mode_;    // last mode written as an event
-  std::vector<core::Mode> current_mode_;
-  std::vector<std::int32_t> mode_since_;     // step the current mode began
+  // what the metrics remember of each UAV between steps (one 8-byte record)
+  struct Watch {
+    std::int32_t mode_since = 0;             // step the current mode began
+    core::Mode current = core::Mode::kWait;  // mode of the last step
+    core::Mode reported = core::Mode::kWait; // last mode written as an event
+    std::uint8_t seen = 0;                   // kSeen* bits: in a passage, goal reached, touching an obstacle
+  };
+  std::vector<Watch> watch_;
   std::vector<double> formation_block_sq_;   // per fixed block of UAVs: sums independent of the threads
   std::optional<double> min_separation_;
   double min_clearance_ = 1e300;
