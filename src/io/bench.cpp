@@ -106,6 +106,7 @@ double PeakRssMib() {
 BenchWorldDef MakeBenchWorld(const BenchOptions& o) {
   if (o.uavs <= 0) throw std::invalid_argument("bench: --uavs must be positive");
   if (o.obstacles < 0) throw std::invalid_argument("bench: --obstacles must not be negative");
+  if (!(o.pillar_size_m >= 0.0) || o.pillar_size_m > 1e3) throw std::invalid_argument("bench: --pillar-size out of range");
   const std::int64_t group_count = (o.uavs + kGroupSize - 1) / kGroupSize;
   BenchWorldDef w;
   sim::WorldDef& def = w.base;
@@ -118,18 +119,27 @@ BenchWorldDef MakeBenchWorld(const BenchOptions& o) {
   for (double spare = 1.15;; spare *= 1.2) {
     const auto side_cells = static_cast<std::int64_t>(std::ceil(std::sqrt(static_cast<double>(group_count) * spare)));
     const double side = static_cast<double>(side_cells) * kPitch;
-    def.arena.min = {-kMargin, -kMargin, 0.0};
-    def.arena.max = {side + kMargin, side + kMargin, kHeight};
-    const double width = side + 2.0 * kMargin;
-
-    // the forest: full-height square pillars, 5% of the volume in all
+    const double swarm_width = side + 2.0 * kMargin;  // the swarm's square, [-margin, side + margin]
+    // the forest: full-height square pillars, 5% of the volume. By default
+    // they fill the swarm's square (their size follows); with a given size
+    // they fill a square of their own, around the swarm's when larger
+    const double forest_width =
+        o.pillar_size_m > 0.0 ? std::sqrt(static_cast<double>(o.obstacles) * o.pillar_size_m * o.pillar_size_m / kDensity)
+                              : swarm_width;
+    const double width = std::max(swarm_width, forest_width);
+    const double border = kMargin + 0.5 * (width - swarm_width);
+    def.arena.min = {-border, -border, 0.0};
+    def.arena.max = {side + border, side + border, kHeight};
     def.obstacles.clear();
-    w.pillar_size_m = o.obstacles > 0 ? std::sqrt(kDensity * width * width / static_cast<double>(o.obstacles)) : 0.0;
+    w.pillar_size_m = o.pillar_size_m > 0.0 ? o.pillar_size_m
+                      : o.obstacles > 0    ? std::sqrt(kDensity * width * width / static_cast<double>(o.obstacles))
+                                           : 0.0;
     const double half = 0.5 * w.pillar_size_m;
     def.obstacles.reserve(static_cast<std::size_t>(o.obstacles));
+    const double forest_min = 0.5 * side - 0.5 * forest_width;  // the forest's square, centred on the swarm's
     for (std::int64_t m = 0; m < o.obstacles; ++m) {
-      const double cx = def.arena.min.x + half + (width - w.pillar_size_m) * Uniform(rng);
-      const double cy = def.arena.min.y + half + (width - w.pillar_size_m) * Uniform(rng);
+      const double cx = forest_min + half + (forest_width - w.pillar_size_m) * Uniform(rng);
+      const double cy = forest_min + half + (forest_width - w.pillar_size_m) * Uniform(rng);
       def.obstacles.push_back({{cx - half, cy - half, 0.0}, {cx + half, cy + half, kHeight}});
     }
     const PillarLookup pillars(def.obstacles, def.arena, std::max(kPitch, w.pillar_size_m));
@@ -154,11 +164,11 @@ BenchWorldDef MakeBenchWorld(const BenchOptions& o) {
         g.leader_start = lead;
         g.size = static_cast<std::int32_t>(
             std::min<std::int64_t>(kGroupSize, o.uavs - static_cast<std::int64_t>(w.groups.size()) * kGroupSize));
-        // its own goal: anywhere in the arena clear of the pillars
+        // its own goal: anywhere in the swarm's square clear of the pillars
         g.goal = lead;
         for (int u = 0; u < 4 * kTries; ++u) {
-          const sim::Vec3 goal{def.arena.min.x + 1.0 + (width - 2.0) * Uniform(rng),
-                               def.arena.min.y + 1.0 + (width - 2.0) * Uniform(rng), 0.8 + 1.4 * Uniform(rng)};
+          const sim::Vec3 goal{-kMargin + 1.0 + (swarm_width - 2.0) * Uniform(rng),
+                               -kMargin + 1.0 + (swarm_width - 2.0) * Uniform(rng), 0.8 + 1.4 * Uniform(rng)};
           if (pillars.Clear(goal)) {
             g.goal = goal;
             break;

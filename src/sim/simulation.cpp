@@ -48,8 +48,10 @@ constexpr std::size_t kBlock = 256;
 // UAVs whose formation errors are summed together: fixed blocks make the sum
 // the same for any number of threads (one block below this many UAVs)
 constexpr std::size_t kObserveBlock = 512;
-// the UAV grid has at most max(this, 2 count) cells
+// the UAV grid has at most max(this, count) cells, over a box around the
+// swarm recomputed every kBoxRefresh steps
 constexpr std::int64_t kMinUavCells = 1024;
+constexpr std::int64_t kBoxRefresh = 16;
 
 // flags_: what the last controller output said
 constexpr std::uint8_t kFlagNarrow = 1;
@@ -158,44 +160,10 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   mailbox_.resize(latency * n);
   mail_full_.assign(latency * n, 0);
 
-  // UAV grid: cells of at least the separation distance, fewer than
-  // max(kMinUavCells, 2 count) over the arena; an axis shorter than two cells
-  // (the height of a flat arena) is not divided
-  grid_origin_ = world.def.arena.min;
-  const Vec3 size = world.def.arena.max - world.def.arena.min;
-  const std::int64_t budget = std::max(kMinUavCells, static_cast<std::int64_t>(n));
-  const double min_cell = world.uav_cell_m * (1.0 + 1e-6);  // pairs within it are in adjacent cells
-  bool whole[3] = {false, false, false};
-  double cell = min_cell;
-  for (int pass = 0; pass < 3; ++pass) {
-    double volume = 1.0;
-    int divided = 0;
-    for (int a = 0; a < 3; ++a) {
-      if (whole[a]) continue;
-      volume *= std::max(size[a], 1e-3);
-      ++divided;
-    }
-    cell = divided == 0 ? min_cell
-                        : std::max(min_cell, std::pow(volume / static_cast<double>(budget), 1.0 / divided));
-    bool changed = false;
-    for (int a = 0; a < 3; ++a) {
-      if (!whole[a] && size[a] < 2.0 * cell) whole[a] = changed = true;
-    }
-    if (!changed) break;
-  }
-  for (;;) {
-    std::int64_t total = 1;
-    for (int a = 0; a < 3; ++a) {
-      grid_dims_[a] = whole[a] ? 1 : static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell)));
-      total *= grid_dims_[a];
-    }
-    if (total <= budget) break;
-    cell *= 1.1;
-  }
-  for (int a = 0; a < 3; ++a) grid_inv_cell_[a] = whole[a] ? 0.0 : 1.0 / cell;
-  grid_start_.assign(static_cast<std::size_t>(grid_dims_[0]) * static_cast<std::size_t>(grid_dims_[1]) *
-                         static_cast<std::size_t>(grid_dims_[2]) + 1,
-                     0);
+  // UAV grid: at most max(kMinUavCells, count) cells, planned every step over
+  // the swarm's bounding box (PlanUavGrid)
+  grid_budget_ = std::max(kMinUavCells, static_cast<std::int64_t>(n));
+  grid_start_.assign(static_cast<std::size_t>(grid_budget_) + 1, 0);
   grid_ids_.resize(n);
   near_static_.assign(n, kNearFace | kNearBox);  // the first step senses everything
   near_uav_.assign(n, 1);
@@ -258,13 +226,78 @@ inline std::int32_t GridIndex(double v, double origin, double inv_cell, std::int
 
 }  // namespace
 
+void Simulation::PlanUavGrid() {
+  // cells of at least the separation distance (so that a pair within it is in
+  // adjacent cells) over the box [swarm_lo_, swarm_hi_], no more than the
+  // budget; an axis shorter than two cells (the height of a flat swarm) is not
+  // divided. Results never depend on the grid: it only finds candidates.
+  const Vec3 size = swarm_hi_ - swarm_lo_;
+  const double min_cell = world_.uav_cell_m * (1.0 + 1e-6);
+  bool whole[3] = {false, false, false};
+  double cell = min_cell;
+  for (int pass = 0; pass < 3; ++pass) {
+    double volume = 1.0;
+    int divided = 0;
+    for (int a = 0; a < 3; ++a) {
+      if (whole[a]) continue;
+      volume *= std::max(size[a], 1e-3);
+      ++divided;
+    }
+    cell = divided == 0 ? min_cell
+                        : std::max(min_cell, std::pow(volume / static_cast<double>(grid_budget_), 1.0 / divided));
+    bool changed = false;
+    for (int a = 0; a < 3; ++a) {
+      if (!whole[a] && size[a] < 2.0 * cell) whole[a] = changed = true;
+    }
+    if (!changed) break;
+  }
+  for (;;) {
+    std::int64_t total = 1;
+    for (int a = 0; a < 3; ++a) {
+      grid_dims_[a] = whole[a] ? 1 : static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell)));
+      total *= grid_dims_[a];
+    }
+    if (total <= grid_budget_) break;
+    cell *= 1.1;
+  }
+  grid_origin_ = swarm_lo_;
+  for (int a = 0; a < 3; ++a) grid_inv_cell_[a] = whole[a] ? 0.0 : 1.0 / cell;
+  grid_cells_ = static_cast<std::size_t>(grid_dims_[0]) * static_cast<std::size_t>(grid_dims_[1]) *
+                static_cast<std::size_t>(grid_dims_[2]);
+}
+
 void Simulation::BuildUavGrid() {
+  // the grid spans a box around the swarm: exact every kBoxRefresh steps, in
+  // between grown by the farthest a UAV can fly in a step. A UAV outside the
+  // box still lands in an edge cell, and a pair within a cell's width still in
+  // adjacent cells: the box only makes the grid fit, never changes a result.
+  const auto n = static_cast<std::size_t>(world_.count);
+  if (step_ % kBoxRefresh == 0) {
+    if (n > 0) swarm_lo_ = swarm_hi_ = {x_[0], y_[0], z_[0]};
+    for (std::size_t i = 0; i < n; ++i) {
+      swarm_lo_.x = std::min(swarm_lo_.x, x_[i]);
+      swarm_hi_.x = std::max(swarm_hi_.x, x_[i]);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      swarm_lo_.y = std::min(swarm_lo_.y, y_[i]);
+      swarm_hi_.y = std::max(swarm_hi_.y, y_[i]);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      swarm_lo_.z = std::min(swarm_lo_.z, z_[i]);
+      swarm_hi_.z = std::max(swarm_hi_.z, z_[i]);
+    }
+  } else {
+    const UavDef& uav = world_.def.uav;
+    const double reach = uav.speed * std::max(1.0, uav.boost) * world_.def.sim.dt + 1e-9;
+    swarm_lo_ = swarm_lo_ - Vec3{reach, reach, reach};
+    swarm_hi_ = swarm_hi_ + Vec3{reach, reach, reach};
+  }
+  PlanUavGrid();
   // counting sort of UAV ids into row-major cells (ids ascending in a cell):
   // counts, inclusive prefix sums (= ends), then a reverse scatter that leaves
   // each cell's start behind
-  const auto n = static_cast<std::size_t>(world_.count);
   std::int32_t* start = grid_start_.data();
-  const std::size_t cells = grid_start_.size() - 1;
+  const std::size_t cells = grid_cells_;
   std::fill(start, start + cells, 0);
   const auto dx = static_cast<std::uint32_t>(grid_dims_[0]);
   const auto dy = static_cast<std::uint32_t>(grid_dims_[1]);
@@ -404,6 +437,7 @@ void Simulation::SenseThinkIntegrate() {
     ThreadScratch& s = scratch_[static_cast<std::size_t>(thread)];
     core::ControllerInput* in = s.inputs.data();
     core::ControllerOutput* out = s.outputs.data();
+
     for (auto b = static_cast<std::size_t>(begin); b < static_cast<std::size_t>(end); b += kBlock) {
       const std::size_t e = std::min(static_cast<std::size_t>(end), b + kBlock);
       // sense

@@ -173,5 +173,28 @@ TEST(BenchWorld, FivePercentPillarsAndClearStarts) {
   }
 }
 
+TEST(BenchWorld, FixedPillarSizeMakesItsOwnForestAroundTheSwarm) {
+  io::BenchOptions options;
+  options.uavs = 300;
+  options.obstacles = 20000;
+  options.pillar_size_m = 1.0;
+  const io::BenchWorldDef def = io::MakeBenchWorld(options);
+  EXPECT_EQ(def.pillar_size_m, 1.0);
+  // 20 000 pillars of 1 m at 5%: a 632 m square, much larger than the swarm's
+  const Vec3 size = def.base.arena.max - def.base.arena.min;
+  EXPECT_NEAR(size.x, std::sqrt(20000.0 / 0.05), 1e-6);
+  for (const Box& b : def.base.obstacles) {
+    EXPECT_NEAR(b.max.x - b.min.x, 1.0, 1e-9);
+    EXPECT_GE(b.min.x, def.base.arena.min.x);
+    EXPECT_LE(b.max.y, def.base.arena.max.y);
+  }
+  // the swarm sits in the middle
+  const World world = BuildGroupWorld(def.base, def.groups);
+  for (const Vec3& p : world.starts) {
+    EXPECT_GT(p.x, def.base.arena.min.x + 0.4 * size.x);
+    EXPECT_LT(p.x, def.base.arena.max.x - 0.4 * size.x);
+  }
+}
+
 }  // namespace
 }  // namespace triflock::sim

@@ -17,11 +17,15 @@ struct BenchOptions {
   std::int64_t steps = 200;
   int threads = 0;  // 0 = every hardware thread
   std::uint64_t seed = 1;
+  // m, side of every pillar; 0: the M pillars fill 5% of the swarm's square
+  // (their size follows from N and M). Given, they fill 5% of a square of their
+  // own, centred on the swarm's, and the arena is the larger of the two.
+  double pillar_size_m = 0.0;
 };
 
 // The synthetic world: independent triangle groups of three, each with its own
 // goal, on a jittered square lattice in a seeded forest of full-height square
-// pillars filling 5% of the arena's volume (docs/benchmarks.md).
+// pillars filling 5% of the volume (docs/benchmarks.md).
 struct BenchWorldDef {
   sim::WorldDef base;                  // arena, obstacles, every default of scenario format 1
   std::vector<sim::GroupDef> groups;   // ceil(uavs / 3) groups; the last has the remainder

@@ -132,6 +132,7 @@ class Simulation {
   void Radio();
   void Observe();
   void SweepPairs();
+  void PlanUavGrid();
   void BuildUavGrid();
   void SenseBlock(std::size_t begin, std::size_t end, core::ControllerInput* inputs, std::int64_t* dropped);
   template <class Fn>
@@ -172,11 +173,15 @@ class Simulation {
   std::vector<core::Message> mailbox_;       // latency_steps x count
   std::vector<std::uint8_t> mail_full_;      // latency_steps x count
 
-  // UAV grid, rebuilt every step: dense over the arena, cells sorted row-major
+  // UAV grid, rebuilt every step: dense over the swarm's bounding box, cells
+  // sorted row-major
   Vec3 grid_origin_;
   double grid_inv_cell_[3] = {1.0, 1.0, 1.0};  // 0 for an axis that is not divided
   std::int32_t grid_dims_[3] = {1, 1, 1};
-  std::vector<std::int32_t> grid_start_;     // cells + 1
+  std::int64_t grid_budget_ = 0;             // most cells
+  std::size_t grid_cells_ = 0;               // cells now
+  Vec3 swarm_lo_, swarm_hi_;                 // m, bounding box of the positions
+  std::vector<std::int32_t> grid_start_;     // budget + 1 (cells + 1 used)
   std::vector<std::int32_t> grid_ids_;       // UAV ids by cell
 
   // what each UAV's sensors can see at the positions the metrics measured
