@@ -251,14 +251,16 @@ void Simulation::PlanUavGrid() {
     }
     if (!changed) break;
   }
+  for (int a = 0; a < 3; ++a) whole[a] = whole[a] || !std::isfinite(size[a]);
   for (;;) {
-    std::int64_t total = 1;
-    for (int a = 0; a < 3; ++a) {
-      grid_dims_[a] = whole[a] ? 1 : static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell)));
-      total *= grid_dims_[a];
-    }
-    if (total <= grid_budget_) break;
+    // counted in double first: a huge extent must not overflow the integers
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) total *= whole[a] ? 1.0 : std::max(1.0, std::ceil(size[a] / cell));
+    if (total <= static_cast<double>(grid_budget_)) break;
     cell *= 1.1;
+  }
+  for (int a = 0; a < 3; ++a) {
+    grid_dims_[a] = whole[a] ? 1 : static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell)));
   }
   grid_origin_ = swarm_lo_;
   for (int a = 0; a < 3; ++a) grid_inv_cell_[a] = whole[a] ? 0.0 : 1.0 / cell;
