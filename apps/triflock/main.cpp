@@ -149,6 +149,8 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--uavs", bench.uavs, "UAVs")->check(CLI::PositiveNumber);
   bench_cmd->add_option("--obstacles", bench.obstacles, "pillars")->check(CLI::NonNegativeNumber);
   bench_cmd->add_option("--steps", bench.steps, "steps to time")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--warmup", bench.warmup, "steps flown before the timed ones (default 1)")
+      ->check(CLI::NonNegativeNumber);
   bench_cmd->add_option("--threads", bench.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   bench_cmd->add_option("--seed", bench.seed, "seed of the synthetic world");
   bench_cmd->add_option("--pillar-size", bench.pillar_size_m, "pillar side in m (default: 5% of the swarm's square)")

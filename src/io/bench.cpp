@@ -202,7 +202,7 @@ int RunBench(const BenchOptions& o, std::ostream& out) {
   }();
   sim::Simulation simulation(world, o.threads);
   const double build = std::chrono::duration<double>(Clock::now() - build_start).count();
-  simulation.Step();  // warm-up: first-touch of every page
+  for (std::int64_t s = 0; s < o.warmup && !simulation.Finished(); ++s) simulation.Step();  // untimed
   const sim::PhaseSeconds before = simulation.phase_seconds();
   const std::int64_t first = simulation.step();
   const auto start = Clock::now();
@@ -231,6 +231,7 @@ int RunBench(const BenchOptions& o, std::ostream& out) {
   j["uavs"] = world.count;
   j["obstacles"] = o.obstacles;
   j["steps"] = steps;
+  j["warmup"] = o.warmup;
   j["threads"] = simulation.threads();
   j["seed"] = o.seed;
   j["world"] = {{"groups", group_count},

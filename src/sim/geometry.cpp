@@ -123,6 +123,32 @@ void SenseBox(const Box& box, Vec3 p, double tan_half, double range, double best
   }
 }
 
+void SenseSphere(Vec3 c, double radius, Vec3 p, double cos_half, double sin_half, double best[core::kDirCount]) {
+  const Vec3 rel = c - p;
+  const double margin = radius * (1.0 + 1e-6) + 1e-12;
+  const double dist2 = rel.x * rel.x + rel.y * rel.y + rel.z * rel.z;
+  const bool inside = dist2 <= radius * radius * (1.0 + 1e-6);  // every cone reads 0 (or nearly): compute all
+  for (int k = 0; k < 3; ++k) {
+    const double u = rel[(k + 1) % 3];
+    const double v = rel[(k + 2) % 3];
+    const double lateral = std::sqrt(u * u + v * v);
+    for (int sign = 0; sign < 2; ++sign) {
+      const double along = sign == 0 ? rel[k] : -rel[k];
+      if (!inside) {
+        // wholly behind the sensor: every point of the sphere is at an axial
+        // distance below 0, where the cone has none
+        if (along < -margin) continue;
+        // wholly beside the cone: the centre is farther than the radius from
+        // the cone's surface (distance lateral cos - along sin to it)
+        if (lateral * cos_half - along * sin_half > margin) continue;
+      }
+      const Dir d = static_cast<Dir>(2 * k + sign);
+      const double r = ConeToSphere(c, radius, p, d, cos_half, sin_half);
+      if (r >= 0.0 && r < best[2 * k + sign]) best[2 * k + sign] = r;
+    }
+  }
+}
+
 double DistanceToBox(const Box& box, Vec3 p) {
   const Vec3 g = BoxGaps(box, p);
   return std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);

@@ -387,11 +387,7 @@ void Simulation::SenseBlock(std::size_t begin, std::size_t end, core::Controller
     if ((see_uavs || failed_count_ > 0) && near_uav_[i]) {
       ForNeighbours(i, range + radius, [&](std::size_t j, double) {
         if (!see_uavs && failed_[j] != kFailed) return;  // a fallen UAV is an obstacle like any other
-        const Vec3 c{x_[j], y_[j], z_[j]};
-        for (int d = 0; d < kDirCount; ++d) {
-          const double r = ConeToSphere(c, radius, p, static_cast<Dir>(d), world_.cos_half, world_.sin_half);
-          if (r >= 0.0 && r < best[d]) best[d] = r;
-        }
+        SenseSphere({x_[j], y_[j], z_[j]}, radius, p, world_.cos_half, world_.sin_half, best);
       });
     }
     // sensor faults: a seen reading may drop out or carry Gaussian noise

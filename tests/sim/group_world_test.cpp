@@ -7,7 +7,10 @@
 #include <cstring>
 #include <vector>
 
+#include <random>
+
 #include "triflock/io/bench.hpp"
+#include "triflock/sim/geometry.hpp"
 #include "triflock/sim/simulation.hpp"
 #include "triflock/sim/world.hpp"
 
@@ -193,6 +196,36 @@ TEST(BenchWorld, FixedPillarSizeMakesItsOwnForestAroundTheSwarm) {
   for (const Vec3& p : world.starts) {
     EXPECT_GT(p.x, def.base.arena.min.x + 0.4 * size.x);
     EXPECT_LT(p.x, def.base.arena.max.x - 0.4 * size.x);
+  }
+}
+
+}  // namespace
+}  // namespace triflock::sim
+
+namespace triflock::sim {
+namespace {
+
+TEST(SenseSphere, SameBitsAsTheSixConesOfConeToSphere) {
+  // the shortcut's rejections never change a reading, at any relative position
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> coordinate(-0.7, 0.7);
+  const double half = 22.5 * core::kPi / 180.0;
+  const double cos_half = std::cos(half);
+  const double sin_half = std::sin(half);
+  for (int k = 0; k < 200000; ++k) {
+    const Vec3 p{coordinate(rng), coordinate(rng), coordinate(rng)};
+    Vec3 c{coordinate(rng), coordinate(rng), coordinate(rng)};
+    if (k % 5 == 0) c = p + Vec3{0.1 * (k % 3), -0.1 * (k % 2), 0.1};  // on the lattice, and touching
+    const double radius = k % 7 == 0 ? 0.25 : 0.1;
+    double fast[core::kDirCount];
+    double slow[core::kDirCount];
+    for (int d = 0; d < core::kDirCount; ++d) fast[d] = slow[d] = 1e300;
+    SenseSphere(c, radius, p, cos_half, sin_half, fast);
+    for (int d = 0; d < core::kDirCount; ++d) {
+      const double r = ConeToSphere(c, radius, p, static_cast<core::Dir>(d), cos_half, sin_half);
+      if (r >= 0.0 && r < slow[d]) slow[d] = r;
+    }
+    ASSERT_EQ(std::memcmp(fast, slow, sizeof fast), 0) << k;
   }
 }
 

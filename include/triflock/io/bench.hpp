@@ -15,6 +15,7 @@ struct BenchOptions {
   std::int64_t uavs = 1000;
   std::int64_t obstacles = 1000;
   std::int64_t steps = 200;
+  std::int64_t warmup = 1;   // steps flown before the timed ones (the first touches every page)
   int threads = 0;  // 0 = every hardware thread
   std::uint64_t seed = 1;
   // m, side of every pillar; 0: the M pillars fill 5% of the swarm's square

@@ -39,6 +39,10 @@ double ConeToSphere(Vec3 c, double radius, Vec3 p, core::Dir dir, double cos_hal
 // only where that reading can be within `range` (the others are skipped).
 void SenseArena(const ArenaDef& arena, Vec3 p, double sin_half, double best[core::kDirCount]);
 void SenseBox(const Box& box, Vec3 p, double tan_half, double range, double best[core::kDirCount]);
+// Lowers best[d] to ConeToSphere's reading of the sphere where it is seen; a
+// direction the sphere is clearly behind or beside (by a margin far above
+// rounding) is not computed, since ConeToSphere finds nothing there.
+void SenseSphere(Vec3 c, double radius, Vec3 p, double cos_half, double sin_half, double best[core::kDirCount]);
 
 // Distance from p to the box (0 inside) and to the nearest arena face (negative outside).
 double DistanceToBox(const Box& box, Vec3 p);
