@@ -65,6 +65,20 @@ constexpr std::uint8_t kFailing = 2;
 constexpr std::uint8_t kSeenNarrow = 1;
 constexpr std::uint8_t kSeenGoal = 2;
 constexpr std::uint8_t kSeenTouching = 4;  // touching an obstacle
+// UAVs within sensing range of a UAV kept by the pair sweep for the next
+// sensing step; with more, that step asks the grid
+constexpr int kCloseSlots = 3;
+
+// The next of a UAV's close slots, counted up to kCloseSlots + 1 (= more than
+// fit) by whichever thread finds a pair.
+int Claim(std::uint8_t& count) {
+  std::atomic_ref<std::uint8_t> c(count);
+  std::uint8_t v = c.load(std::memory_order_relaxed);
+  while (v <= kCloseSlots) {
+    if (c.compare_exchange_weak(v, static_cast<std::uint8_t>(v + 1), std::memory_order_relaxed)) return v;
+  }
+  return kCloseSlots;
+}
 // near_static_: an arena face or a box within sensing range
 constexpr std::uint8_t kNearFace = 1;
 constexpr std::uint8_t kNearBox = 2;
@@ -166,7 +180,8 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   grid_start_.assign(static_cast<std::size_t>(grid_budget_) + 1, 0);
   grid_ids_.resize(n);
   near_static_.assign(n, kNearFace | kNearBox);  // the first step senses everything
-  near_uav_.assign(n, 1);
+  near_uav_.assign(n, kCloseSlots + 1);  // the first step asks the grid
+  close_ids_.assign(n * kCloseSlots, 0);
 
   path_length_.assign(n, 0.0);
   wait_time_.assign(n, 0.0);
@@ -384,11 +399,18 @@ void Simulation::SenseBlock(std::size_t begin, std::size_t end, core::Controller
         SenseBox(boxes[static_cast<std::size_t>(id)], p, world_.tan_half, range, best);
       }
     }
-    if ((see_uavs || failed_count_ > 0) && near_uav_[i]) {
-      ForNeighbours(i, range + radius, [&](std::size_t j, double) {
+    const std::uint8_t close = near_uav_[i];
+    if ((see_uavs || failed_count_ > 0) && close > 0) {
+      auto sense = [&](std::size_t j) {
         if (!see_uavs && failed_[j] != kFailed) return;  // a fallen UAV is an obstacle like any other
         SenseSphere({x_[j], y_[j], z_[j]}, radius, p, world_.cos_half, world_.sin_half, best);
-      });
+      };
+      if (close <= kCloseSlots) {
+        // the UAVs the last pair sweep found within range, at these positions
+        for (std::uint8_t k = 0; k < close; ++k) sense(static_cast<std::size_t>(close_ids_[i * kCloseSlots + k]));
+      } else {
+        ForNeighbours(i, range + radius, [&](std::size_t j, double) { sense(j); });
+      }
     }
     // sensor faults: a seen reading may drop out or carry Gaussian noise
     // (counter-based draws from seed, step, UAV and sensor: thread-order free)
@@ -592,13 +614,18 @@ void Simulation::SweepPairs() {
     const double* ys = next_y_.data();
     const double* zs = next_z_.data();
     std::uint8_t* near = near_uav_.data();
+    std::int32_t* close = close_ids_.data();
     double min_sep2 = s.min_sep2;  // over every candidate pair; only meaningful when <= r2
     auto pair = [&](std::size_t i, std::size_t j, double d2) {
       // the rare cases: a contact, or a UAV the other's sensors can see
       if (d2 < contact2) s.touching.push_back(static_cast<std::uint64_t>(std::min(i, j)) * n + std::max(i, j));
       if (see_uavs && d2 <= sense2) {
-        std::atomic_ref<std::uint8_t>(near[i]).store(1, std::memory_order_relaxed);
-        std::atomic_ref<std::uint8_t>(near[j]).store(1, std::memory_order_relaxed);
+        // each side counts the other; the first few are kept (a slot is taken
+        // by one thread only, whichever finds the pair: the set is the same)
+        const int at_i = Claim(near[i]);
+        if (at_i < kCloseSlots) close[i * kCloseSlots + static_cast<std::size_t>(at_i)] = static_cast<std::int32_t>(j);
+        const int at_j = Claim(near[j]);
+        if (at_j < kCloseSlots) close[j * kCloseSlots + static_cast<std::size_t>(at_j)] = static_cast<std::int32_t>(i);
       }
     };
     auto visit = [&](std::int32_t at, std::int32_t from, std::int32_t to) {

@@ -189,7 +189,8 @@ class Simulation {
   // box within range (kNear* bits, its own), another UAV within range (set by
   // whichever thread found the pair). Sensing skips what cannot be seen.
   std::vector<std::uint8_t> near_static_;
-  std::vector<std::uint8_t> near_uav_;
+  std::vector<std::uint8_t> near_uav_;       // UAVs within sensing range (counted by the sweep, to 4)
+  std::vector<std::int32_t> close_ids_;      // kCloseSlots per UAV: the first of them
 
   // metrics accumulators
   std::vector<double> path_length_;
