@@ -117,7 +117,7 @@ bool CurrentGoal(const ControllerParams& params, const ControllerState& state, V
     return true;
   }
   if (!state.has_leader_position) return false;
-  *goal = state.leader_position + state.slot_offset;
+  *goal = state.leader_position.ToVec3() + state.slot_offset;
   *is_slot = true;
   return true;
 }
@@ -214,7 +214,7 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   const int axis = AxisOf(Rotate(plane, blocked, 1));
   double lateral = goal[axis] - at[axis];
   if (!LeadsTeam(*state) && state->has_leader_position) {
-    const double to_leader = state->leader_position[axis] - at[axis];
+    const double to_leader = state->leader_position.ToVec3()[axis] - at[axis];
     if (Abs(to_leader) >= params.step_m * 0.5) lateral = to_leader;
   }
   Dir first = DirOf(axis, true);
@@ -762,7 +762,13 @@ void Repair(const ControllerParams& params, ControllerState* state, double now) 
 void ControllerStep(const ControllerParams& params, ControllerState* state, const ControllerInput& input,
                     ControllerOutput* output) {
   ControllerOutput& out = *output;
-  out = ControllerOutput{};
+  // member by member: a whole-struct `out = ControllerOutput{}` compiles to a
+  // string store into a temporary that the copy then reads back, which stalls
+  // store forwarding on every tick (a third of the tick's time in a swarm)
+  out.send = false;
+  out.message = Message{};
+  out.decided = false;
+  out.repaired = false;
 
   // messages from this UAV's leader
   bool goal_changed = false;

@@ -93,64 +93,74 @@ enum class Maneuver : std::uint8_t {
 };
 
 // The whole memory of one controller (O(1), no pointers).
+// A position as a message carries it (floats): widened to doubles exactly.
+struct Position3f {
+  float x = 0.0f, y = 0.0f, z = 0.0f;
+  Vec3 ToVec3() const { return {x, y, z}; }
+};
+
+// One UAV's controller memory. Fields are ordered by size and the flags are
+// single bits, so a swarm of a million keeps 248 bytes a UAV (no padding
+// between fields); the grouping comments say what belongs together.
 struct ControllerState {
+  // --- 8-byte fields
   Vec3 target;                  // m, current commanded lattice coordinate
   Vec3 origin;                  // m, the coordinate the current move started from
+  Vec3 slot_offset;             // formation: m, the slot relative to `leader` (changed by repairs)
+  Vec3 hit_point;               // EPBHA: m, where the current follow began
+  Vec3 loop_mark;               // EPBHA: m, Brent cycle detection: the remembered coordinate
+  double last_heard_s = 0.0;    // formation: when the leader was last heard
+  double next_heartbeat_s = 0.0;
+  double hold_z = 0.0;          // phase-held: m, XY-phase altitude
+  double hold_x = 0.0;          // phase-held: m, YZ-phase x
+  double climb_min_z = 0.0;     // EPBHA: m, a climb goes at least this high (above a box's lid)
+  double best_cost = 0.0;       // EPBHA: lowest goal cost seen for the current goal
+  double next_beacon_s = 0.0;   // messaging: when the dissolve is repeated next
+  // --- 4-byte fields
+  Position3f leader_position;   // follower: m, last position received from the leader
+  std::int32_t waypoint = 0;    // team leader: index of the current waypoint
+  std::int32_t leader = -1;     // formation: the UAV this one follows now
+  std::uint32_t repairs = 0;    // formation: times this UAV re-attached or was promoted
+  std::uint32_t leader_sequence = 0;  // follower: sequence of the last position taken
+  std::int32_t loop_power = 1;  // EPBHA: steps until the loop mark moves on (doubles)
+  std::int32_t loop_steps = 0;
+  std::int32_t stall = 0;       // EPBHA: decisions without improving best_cost
+  std::uint32_t sequence = 0;   // messaging: sequence number of the next message
+  std::uint32_t nan_readings = 0;  // faults: readings that were not a number
+  // --- 2-byte fields
+  std::int16_t commit = 0;      // EPBHA: steps to keep the current heading
+  std::int16_t counter = 0;     // EPBHA: steps in the current maneuver
+  std::int16_t narrow_exit = 0; // decisions since the narrow passage was left
+  std::int16_t hold_ticks = 0;  // ticks to hover after an aborted move (deterministic back-off)
+  std::int16_t pre_turn = 0;    // follow: steps to go on before turning round a lost corner
+  std::int16_t seek = 0;        // follow: steps left looking for the obstacle after a corner
+  // --- 1-byte fields
   Mode mode = Mode::kWait;
   Phase phase = Phase::kXY;
-  bool started = false;
-  bool dissolved = false;       // the formation has dissolved (team goal reached)
-  bool boosting = false;
-  bool goal_reached = false;    // this UAV's final goal (or slot after dissolve) reached
-  bool in_narrow = false;       // left and right sensors both active at the last decision
-  std::int32_t waypoint = 0;    // team leader: index of the current waypoint
-  // formation (starts as planned; changed by repairs)
-  bool root = false;            // this UAV leads the team (UAV 0, or promoted)
-  std::int32_t leader = -1;     // the UAV this one follows now
-  Vec3 slot_offset;             // m, the slot relative to `leader`
-  bool leader_is_root = false;  // the leader said it leads the team
-  bool heard = false;           // the leader has been heard since this UAV attached to it
-  bool repaired_attach = false; // attached by a repair: may move up again if this one is silent too
-  double last_heard_s = 0.0;    // when the leader was last heard
-  double next_heartbeat_s = 0.0;
-  std::uint32_t repairs = 0;    // times this UAV re-attached or was promoted
-  // follower
-  bool has_leader_position = false;
-  Vec3 leader_position;         // m, last position received from the leader
-  std::uint32_t leader_sequence = 0;
-  // phase-held coordinates
-  double hold_z = 0.0;          // m, XY-phase altitude
-  double hold_x = 0.0;          // m, YZ-phase x
-  // EPBHA memory
   Maneuver maneuver = Maneuver::kNone;
   Mode maneuver_mode = Mode::kAvoidEasy;  // obstacle class that started the maneuver
   Dir heading = Dir::kFront;    // follow / cross direction
   Dir blocked = Dir::kFront;    // the goal direction that was blocked
   std::int8_t side = 1;         // follow: +1 obstacle counter-clockwise of heading, -1 clockwise
-  std::int16_t commit = 0;      // steps to keep the current heading
-  std::int16_t counter = 0;     // steps in the current maneuver
-  std::int16_t narrow_exit = 0; // decisions since the narrow passage was left
-  bool layered = false;         // flying on this UAV's passage layer
-  std::int16_t hold_ticks = 0;  // ticks to hover after an aborted move (deterministic back-off)
-  bool returning = false;       // flying back after an aborted move
   std::int8_t aborted = -1;     // direction of the aborted move (Dir), -1 for none
-  std::int16_t pre_turn = 0;    // follow: steps to go on before turning round a lost corner
-  std::int16_t seek = 0;        // follow: steps left looking for the obstacle after a corner
-  Vec3 hit_point;               // m, where the current follow began
-  Vec3 loop_mark;               // m, Brent cycle detection: the remembered coordinate
-  std::int32_t loop_power = 1;  //   steps until the mark moves on (doubles)
-  std::int32_t loop_steps = 0;
-  bool loop_flipped = false;    // the team leader has tried the other way round
-  bool climb_failed = false;    // this maneuver found no way over the obstacle
-  double climb_min_z = 0.0;     // m, a climb goes at least this high (above a box's lid)
-  double best_cost = 0.0;       // lowest goal cost seen for the current goal
-  std::int32_t stall = 0;       // decisions without improving best_cost
-  // messaging
-  std::uint32_t sequence = 0;   // sequence number of the next message
-  double next_beacon_s = 0.0;
-  // fault counters
-  std::uint32_t nan_readings = 0;
+  // --- flags
+  bool started : 1 = false;
+  bool dissolved : 1 = false;       // the formation has dissolved (team goal reached)
+  bool boosting : 1 = false;
+  bool goal_reached : 1 = false;    // this UAV's final goal (or slot after dissolve) reached
+  bool in_narrow : 1 = false;       // left and right sensors both active at the last decision
+  bool root : 1 = false;            // this UAV leads the team (UAV 0, or promoted)
+  bool leader_is_root : 1 = false;  // the leader said it leads the team
+  bool heard : 1 = false;           // the leader has been heard since this UAV attached to it
+  bool repaired_attach : 1 = false; // attached by a repair: may move up again if this one is silent too
+  bool has_leader_position : 1 = false;  // follower: leader_position holds a received position
+  bool layered : 1 = false;         // flying on this UAV's passage layer
+  bool returning : 1 = false;       // flying back after an aborted move
+  bool loop_flipped : 1 = false;    // the team leader has tried the other way round
+  bool climb_failed : 1 = false;    // this maneuver found no way over the obstacle
 };
+static_assert(sizeof(ControllerState) <= 248, "controller memory per UAV");
+
 
 struct ControllerInput {
   double time_s = 0.0;

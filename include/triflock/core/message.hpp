@@ -21,13 +21,16 @@ enum class MessageKind : std::uint8_t {
 inline constexpr std::uint8_t kFlagRoot = 1;  // the sender leads the whole team
 
 struct Message {
+  // (in memory the fields are ordered for no padding: 24 bytes, the wire
+  // form's size; EncodeMessage gives the wire order)
   MessageKind kind = MessageKind::kPosition;
   std::uint8_t flags = 0;      // kFlag* bits
+  std::uint16_t waypoint = 0;  // index of the team's current waypoint, relayed down the tree
   std::uint32_t sender = 0;    // UAV id of the sender
   std::uint32_t sequence = 0;  // per-sender counter, to ignore stale or repeated messages
-  std::uint16_t waypoint = 0;  // index of the team's current waypoint, relayed down the tree
   float position[3] = {0, 0, 0};  // m, world frame
 };
+static_assert(sizeof(Message) == 24, "a message holds no padding");
 
 inline constexpr std::size_t kMaxMessageBytes = 30;
 inline constexpr std::size_t kMessageBytes = 1 + 1 + 4 + 4 + 2 + 3 * 4;  // kind, flags, sender, sequence, waypoint, xyz
