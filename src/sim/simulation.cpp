@@ -79,6 +79,11 @@ int Claim(std::uint8_t& count) {
   }
   return kCloseSlots;
 }
+// Claim for a sweep on one thread: the same count, without the atomic.
+int ClaimAlone(std::uint8_t& count) {
+  if (count > kCloseSlots) return kCloseSlots;
+  return count++;
+}
 // near_static_: an arena face or a box within sensing range
 constexpr std::uint8_t kNearFace = 1;
 constexpr std::uint8_t kNearBox = 2;
@@ -622,9 +627,10 @@ void Simulation::SweepPairs() {
       if (see_uavs && d2 <= sense2) {
         // each side counts the other; the first few are kept (a slot is taken
         // by one thread only, whichever finds the pair: the set is the same)
-        const int at_i = Claim(near[i]);
+        // (one thread: no other writer, so no atomic read-modify-write)
+        const int at_i = parallel ? Claim(near[i]) : ClaimAlone(near[i]);
         if (at_i < kCloseSlots) close[i * kCloseSlots + static_cast<std::size_t>(at_i)] = static_cast<std::int32_t>(j);
-        const int at_j = Claim(near[j]);
+        const int at_j = parallel ? Claim(near[j]) : ClaimAlone(near[j]);
         if (at_j < kCloseSlots) close[j * kCloseSlots + static_cast<std::size_t>(at_j)] = static_cast<std::int32_t>(i);
       }
     };
