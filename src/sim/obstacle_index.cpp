@@ -16,16 +16,19 @@ ObstacleIndex::ObstacleIndex(std::vector<Box> boxes, const ArenaDef& arena, doub
   const Vec3 size = arena.max - arena.min;
   const std::int64_t budget =
       std::min(kMaxCells, std::max(kMinCells, kCellsPerBox * static_cast<std::int64_t>(boxes_.size())));
-  // cells about the sensing reach, coarser when the arena would need too many
+  // cells about the sensing reach, coarser when the arena would need too many;
+  // an axis shorter than two cells (the height of a wide, flat arena) is not
+  // divided, so the budget goes to the axes that are
   cell_ = std::max(reach, 1e-3);
+  auto cells_along = [&](int a) { return size[a] < 2.0 * cell_ ? 1.0 : std::max(1.0, std::ceil(size[a] / cell_)); };
   for (;;) {
     // counted in double first: a huge arena must not overflow the integers
     double total = 1.0;
-    for (int a = 0; a < 3; ++a) total *= std::max(1.0, std::ceil(size[a] / cell_));
+    for (int a = 0; a < 3; ++a) total *= cells_along(a);
     if (total <= static_cast<double>(budget)) break;
     cell_ *= 1.25;
   }
-  for (int a = 0; a < 3; ++a) dims_[a] = static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell_)));
+  for (int a = 0; a < 3; ++a) dims_[a] = static_cast<std::int32_t>(cells_along(a));
   inv_cell_ = 1.0 / cell_;
   // boxes in the order of their cells (row-major, by the cell of the box's
   // centre): boxes near each other in space are near each other in memory,
