@@ -621,7 +621,9 @@ void Simulation::SweepPairs() {
     std::uint8_t* near = near_uav_.data();
     std::int32_t* close = close_ids_.data();
     double min_sep2 = s.min_sep2;  // over every candidate pair; only meaningful when <= r2
-    auto pair = [&](std::size_t i, std::size_t j, double d2) {
+    // a pair within either distance (the rare case: kept out of the sweep's loop)
+    const double hit2 = see_uavs ? std::max(contact2, sense2) : contact2;
+    auto pair = [&](std::size_t i, std::size_t j, double d2) __attribute__((noinline)) {
       // the rare cases: a contact, or a UAV the other's sensors can see
       if (d2 < contact2) s.touching.push_back(static_cast<std::uint64_t>(std::min(i, j)) * n + std::max(i, j));
       if (see_uavs && d2 <= sense2) {
@@ -634,7 +636,7 @@ void Simulation::SweepPairs() {
         if (at_j < kCloseSlots) close[j * kCloseSlots + static_cast<std::size_t>(at_j)] = static_cast<std::int32_t>(i);
       }
     };
-    auto visit = [&](std::int32_t at, std::int32_t from, std::int32_t to) {
+    auto visit = [&](std::int32_t at, std::int32_t from, std::int32_t to) __attribute__((always_inline)) {
       const double px = xs[at];
       const double py = ys[at];
       const double pz = zs[at];
@@ -644,7 +646,7 @@ void Simulation::SweepPairs() {
         const double ez = zs[k] - pz;
         const double d2 = ex * ex + ey * ey + ez * ez;
         min_sep2 = std::min(min_sep2, d2);
-        if (d2 < contact2 || (see_uavs && d2 <= sense2)) {
+        if (d2 <= hit2) {  // pair() tells a contact from a UAV in sight
           pair(static_cast<std::size_t>(ids[at]), static_cast<std::size_t>(ids[k]), d2);
         }
       }
