@@ -184,6 +184,7 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   grid_budget_ = std::max(kMinUavCells, static_cast<std::int64_t>(n));
   grid_start_.assign(static_cast<std::size_t>(grid_budget_) + 1, 0);
   grid_ids_.resize(n);
+  grid_cell_.resize(n);
   near_static_.assign(n, kNearFace | kNearBox);  // the first step senses everything
   near_uav_.assign(n, kCloseSlots + 1);  // the first step asks the grid
   close_ids_.assign(n * kCloseSlots, 0);
@@ -329,7 +330,11 @@ void Simulation::BuildUavGrid() {
     const auto cz = static_cast<std::uint32_t>(GridIndex(z_[i], grid_origin_.z, grid_inv_cell_[2], grid_dims_[2]));
     return (cz * dy + cy) * dx + cx;
   };
-  for (std::size_t i = 0; i < n; ++i) ++start[cell_of(i)];
+  std::uint32_t* cell = grid_cell_.data();  // each UAV's cell, for the scatter
+  for (std::size_t i = 0; i < n; ++i) {
+    cell[i] = cell_of(i);
+    ++start[cell[i]];
+  }
   std::int32_t sum = 0;
   for (std::size_t c = 0; c < cells; ++c) {
     sum += start[c];
@@ -342,7 +347,7 @@ void Simulation::BuildUavGrid() {
   double* sy = next_y_.data();
   double* sz = next_z_.data();
   for (std::size_t i = n; i-- > 0;) {
-    const auto k = static_cast<std::size_t>(--start[cell_of(i)]);
+    const auto k = static_cast<std::size_t>(--start[cell[i]]);
     grid_ids_[k] = static_cast<std::int32_t>(i);
     sx[k] = x_[i];
     sy[k] = y_[i];

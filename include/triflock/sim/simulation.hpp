@@ -183,6 +183,7 @@ class Simulation {
   Vec3 swarm_lo_, swarm_hi_;                 // m, bounding box of the positions
   std::vector<std::int32_t> grid_start_;     // budget + 1 (cells + 1 used)
   std::vector<std::int32_t> grid_ids_;       // UAV ids by cell
+  std::vector<std::uint32_t> grid_cell_;     // the cell of each UAV (the build's scratch)
 
   // what each UAV's sensors can see at the positions the metrics measured
   // last (the next step senses at the same positions): an arena face or a
