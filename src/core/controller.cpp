@@ -77,18 +77,16 @@ struct Perception {
   double reading[kDirCount];
 };
 
-Perception Perceive(const ControllerParams& params, ControllerState* state, const SensorReadings& sensors) {
+// A reading is active when it is a number within range (a NaN is not: a
+// faulty reading degrades to "nothing"; ControllerStep counts it).
+bool ActiveReading(const ControllerParams& params, double r) { return r >= 0.0 && r <= params.sensor_range_m; }
+
+Perception Perceive(const ControllerParams& params, const SensorReadings& sensors) {
   Perception out{};
   for (int d = 0; d < kDirCount; ++d) {
     const double r = sensors.range_m[d];
-    if (std::isnan(r)) {
-      ++state->nan_readings;  // a faulty reading degrades to "nothing"
-      out.active[d] = false;
-      out.reading[d] = kNoReading;
-    } else {
-      out.active[d] = r >= 0.0 && r <= params.sensor_range_m;
-      out.reading[d] = out.active[d] ? r : kNoReading;
-    }
+    out.active[d] = ActiveReading(params, r);
+    out.reading[d] = out.active[d] ? r : kNoReading;
     out.blocked[d] = out.active[d] && out.reading[d] < params.block_distance_m;
   }
   return out;
@@ -815,7 +813,9 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     out.repaired = state->leader != before || state->root;
   }
 
-  const Perception s = Perceive(params, state, input.sensors);
+  for (int d = 0; d < kDirCount; ++d) {
+    if (std::isnan(input.sensors.range_m[d])) ++state->nan_readings;  // a faulty reading
+  }
   const bool at_target = input.position == state->target;
 
   if (!state->started) {
@@ -834,7 +834,7 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
   } else if (at_target) {
     state->returning = false;
     ControllerOutput decided = out;
-    Perception p = s;
+    Perception p = Perceive(params, input.sensors);
     if (state->aborted >= 0) {
       // the move just aborted stays blocked for this decision, or the reflex
       // and the planner would trade places forever
@@ -857,13 +857,14 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     }
     bool abort = false;
     for (int d = 0; d < kDirCount && travel >= 0 && !abort && !state->returning; ++d) {
-      if (!s.active[d]) continue;
+      const double reading = input.sensors.range_m[d];
+      if (!ActiveReading(params, reading)) continue;
       const Dir dir = static_cast<Dir>(d);
       if (d == travel) {
         const double along = delta[AxisOf(dir)] * SignOf(dir);
-        abort = s.reading[d] < params.block_distance_m - (params.step_m - along) - 1e-6;
+        abort = reading < params.block_distance_m - (params.step_m - along) - 1e-6;
       } else if (dir != Opposite(static_cast<Dir>(travel))) {
-        abort = s.reading[d] < params.keep_out_m;
+        abort = reading < params.keep_out_m;
       }
     }
     if (abort) {
