@@ -29,7 +29,7 @@ for line in text.splitlines():
     m = re.match(r"\s*([\d,]+) \(\s*[\d.]+%\)\s+(\S+)", line)
     if not m or "triflock::" not in m.group(2) or "PROGRAM" in line:
         continue
-    name = re.sub(r"^[^:]*\.(?:cpp|hpp|h):", "", line.split(")", 1)[1].strip())
+    name = re.sub(r"^(?:\?\?\?|[^:]*\.(?:cpp|hpp|h)):", "", line.split(")", 1)[1].strip())
     name = re.sub(r" \[.*\]$", "", name)
     name = re.sub(r"\(.*", "", name.replace("(anonymous namespace)::", "")) if "lambda" not in name else name[:90]
     print(f"  {int(m.group(1).replace(',', '')) / per:8.1f}  {name}")
