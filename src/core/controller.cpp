@@ -30,6 +30,7 @@ constexpr std::int16_t kMaxClimbSteps = 400;
 constexpr std::int16_t kMaxBackOutSteps = 60;
 constexpr std::int16_t kMaxFollowSteps = 3000;  // then the follow side flips
 constexpr std::int32_t kStallLimit = 600;       // decisions without progress before a forced follow
+constexpr std::int32_t kSettleStall = 60;       // decisions without progress before a dissolved follower settles
 constexpr std::int16_t kNarrowExitSteps = 10;   // decisions out of a passage before leaving the layer
 
 // One search plane: in-plane axes a, b and the normal axis n.
@@ -329,6 +330,21 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
   const double held = plane.n == 2 ? state->hold_z + (state->layered ? params.layer_offset_m : 0.0) : state->hold_x;
   const bool off_hold = Abs(at[plane.n] - held) >= params.step_m * 0.5;
 
+  // after the dissolve a follower holds the slot it had; one that has been
+  // avoiding within a spacing of that slot for kSettleStall decisions without
+  // getting closer (the slot is in or against an obstacle: a large
+  // formation's rows reach back over what the leader flew past) holds where
+  // it is: going round the obstacle cannot bring it closer. (A UAV in the
+  // way moves on long before.)
+  if (is_slot && state->dissolved && state->maneuver != Maneuver::kNone && state->stall >= kSettleStall) {
+    const Vec3 delta = goal - at;
+    if (Dot(delta, delta) <= params.spacing_m * params.spacing_m) {
+      ResetManeuver(state);
+      state->goal_reached = true;
+      return Hover(Mode::kDone);
+    }
+  }
+
   switch (state->maneuver) {
     case Maneuver::kClimb: {
       const Dir climb = DirOf(plane.n, plane.n == 2);
@@ -564,7 +580,12 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
 
   Vec3 goal;
   bool is_slot = false;
-  if (!CurrentGoal(params, *state, &goal, &is_slot)) {
+  const bool has_goal = CurrentGoal(params, *state, &goal, &is_slot);
+  if (has_goal && is_slot && state->dissolved && state->goal_reached) {
+    state->mode = Mode::kDone;  // holds where it settled (Plan: a slot against an obstacle)
+    return;
+  }
+  if (!has_goal) {
     state->mode = state->goal_reached || state->dissolved ? Mode::kDone : Mode::kWait;
     if (state->dissolved) state->goal_reached = true;
     return;

@@ -189,6 +189,36 @@ TEST(Scenarios, WallEasySideStepsHalfTheSpacing) {
   EXPECT_GE(max_side, 1.5);  // round the wall's end (the side-step rule itself: tests/core)
 }
 
+// Forty UAVs (eight rows) behind one wall in a wide arena: when the leader
+// reaches the goal the rear rows' held slots lie in and against the wall it
+// flew past. Each of those followers settles once it has gone round the wall
+// near its slot without getting closer, so the mission completes (it did not
+// before the settle rule: four UAVs circled the wall until the time ran out).
+TEST(Scenarios, LargeFormationSettlesWhereItsSlotIsAgainstAWall) {
+  const fs::path dir = FreshDir("wall-easy-40");
+  const Result r = RunCli("run " + Scenario("wall-easy").string() + " -o " + dir.string() +
+                          " --quiet --set arena.min=[-40,-40,0] --set arena.max=[40,40,6] --set swarm.count=40");
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_TRUE(m["success"].get<bool>());
+  EXPECT_EQ(m["goals_reached"].get<int>(), 40);
+  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
+  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
+  // every UAV ends in the clear, none inside the wall's slab (x 5.95..6.05, |y| <= 1.5)
+  const auto rows = ReadTrajectory(dir / "trajectory.csv");
+  ASSERT_FALSE(rows.empty());
+  const double last = rows.back().t;
+  int at_end = 0;
+  for (const Row& row : rows) {
+    if (row.t != last) continue;
+    ++at_end;
+    EXPECT_EQ(row.mode, "done") << "UAV " << row.id;
+    const bool in_slab = std::abs(row.x - 6.0) < 0.05 + 0.1 && std::abs(row.y) < 1.5 && row.z < 2.2;
+    EXPECT_FALSE(in_slab) << "UAV " << row.id << " at (" << row.x << ", " << row.y << ", " << row.z << ")";
+  }
+  EXPECT_EQ(at_end, 40);
+}
+
 TEST(Scenarios, PartitionMediumPassesOver) {
   ExpectAccomplished("partition-medium", 5);
   const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");
