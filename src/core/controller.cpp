@@ -437,6 +437,20 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
           break;
         }
       }
+      // after the dissolve a follower's slot is fixed: one that has followed
+      // an obstacle more than eight spacings from where it met it without
+      // getting closer has likely taken the long way round (toward a dead end
+      // or along the arena's faces); it turns and tries the other way, once
+      if (is_slot && state->dissolved && !state->loop_flipped) {
+        const Vec3 away = at - state->hit_point;
+        if (Dot(away, away) > 64.0 * params.spacing_m * params.spacing_m) {
+          state->side = static_cast<std::int8_t>(-state->side);
+          state->heading = Opposite(state->heading);
+          state->loop_flipped = true;
+          state->loop_power = 1;
+          state->loop_steps = 0;
+        }
+      }
       // a closed loop without getting closer (Brent's cycle detection, O(1)
       // memory): the obstacle has been circled, or it moves with us (another
       // UAV). With a fixed goal (the team leader, or anyone after the

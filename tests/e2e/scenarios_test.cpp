@@ -219,6 +219,27 @@ TEST(Scenarios, LargeFormationSettlesWhereItsSlotIsAgainstAWall) {
   EXPECT_EQ(at_end, 40);
 }
 
+// Waypoints, individual goals, assembly from scattered starts and a long wall
+// with one open end: after the team goal the relay UAV 1 meets the wall on its
+// way back to its held slot and follows it toward the closed end; eight
+// spacings on it turns and goes the other way (before that rule it followed
+// the wall and the arena's faces all the way round, to x = -4.7).
+TEST(Scenarios, DissolvedRelayTurnsBackFromALongWall) {
+  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "long-wall-relay.yaml";
+  const fs::path dir = FreshDir("long-wall-relay");
+  const Result r = RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_TRUE(m["success"].get<bool>());
+  EXPECT_EQ(m["goals_reached"].get<int>(), 9);
+  const double team_goal = m["time_to_goal_s"].get<double>();
+  double min_x = 1e9;
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 1 && row.t > team_goal) min_x = std::min(min_x, row.x);
+  }
+  EXPECT_GT(min_x, 5.0);  // never back round the arena behind the box at x 4..6
+}
+
 TEST(Scenarios, PartitionMediumPassesOver) {
   ExpectAccomplished("partition-medium", 5);
   const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");
