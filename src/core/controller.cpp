@@ -30,6 +30,7 @@ constexpr std::int16_t kMaxClimbSteps = 400;
 constexpr std::int16_t kMaxBackOutSteps = 60;
 constexpr std::int16_t kMaxFollowSteps = 3000;  // then the follow side flips
 constexpr std::int32_t kStallLimit = 600;       // decisions without progress before a forced follow
+constexpr std::int32_t kPlaneStall = 400;       // YZ decisions without progress before the XZ fallback
 constexpr std::int32_t kSettleStall = 60;       // decisions without progress before a dissolved follower settles
 constexpr std::int16_t kNarrowExitSteps = 10;   // decisions out of a passage before leaving the layer
 
@@ -44,6 +45,7 @@ struct Plane {
 
 Plane PlaneOf(Phase phase, const ControllerParams& p) {
   if (phase == Phase::kXY) return {0, 1, 2, p.weights[0], p.weights[1]};
+  if (phase == Phase::kXZ) return {0, 2, 1, p.weights[0], p.weights[2]};
   return {1, 2, 0, p.weights[1], p.weights[2]};
 }
 
@@ -345,6 +347,19 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
     }
   }
 
+  // a fixed goal that the YZ search (x held) has not got closer to for
+  // kPlaneStall decisions: the way on is out of the plane (e.g. a ceiling over
+  // the goal's x with its opening elsewhere in x); search the XZ plane
+  // through this y instead (it lasts while it avoids or gets closer)
+  if (plane.n == 0 && (LeadsTeam(*state) || state->dissolved) && state->stall > kPlaneStall) {
+    ResetManeuver(state);
+    state->phase = Phase::kXZ;
+    state->hold_x = at.y;
+    state->best_cost = 1e300;
+    state->stall = 0;
+    return Hover(Mode::kAvoidHard);
+  }
+
   switch (state->maneuver) {
     case Maneuver::kClimb: {
       const Dir climb = DirOf(plane.n, plane.n == 2);
@@ -632,7 +647,10 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   // moves do not send it back to the XY search
   const bool keep_yz = state->phase == Phase::kYZ && !goal_changed &&
                        (dx * dx <= acc2 || state->maneuver != Maneuver::kNone);
-  const Phase phase = (xy_done || keep_yz) ? Phase::kYZ : Phase::kXY;
+  // the XZ fallback (Plan) lasts while it avoids or can still get closer
+  const bool keep_xz = state->phase == Phase::kXZ && !goal_changed &&
+                       (state->maneuver != Maneuver::kNone || !done_in(Phase::kXZ, dx * dx + dz * dz));
+  const Phase phase = keep_xz ? Phase::kXZ : (xy_done || keep_yz) ? Phase::kYZ : Phase::kXY;
   if (phase != state->phase) {
     state->phase = phase;
     if (phase == Phase::kXY) state->hold_z = at.z;

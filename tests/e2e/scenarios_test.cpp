@@ -240,6 +240,26 @@ TEST(Scenarios, DissolvedRelayTurnsBackFromALongWall) {
   EXPECT_GT(min_x, 5.0);  // never back round the arena behind the box at x 4..6
 }
 
+// Two ceilings across a vertical shaft, their openings offset in x from the
+// goal straight above: the YZ search (x held) circles below the first one until
+// it falls back to an XZ search, which finds each opening.
+TEST(Scenarios, CeilingOpeningOffsetInXIsFoundByTheXzFallback) {
+  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "ceiling-shaft.yaml";
+  const fs::path dir = FreshDir("ceiling-shaft");
+  const Result r = RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_TRUE(m["success"].get<bool>());
+  EXPECT_EQ(m["goals_reached"].get<int>(), 5);
+  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
+  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
+  bool leader_out_of_plane = false;  // the leader left x = 0 to go round a ceiling's edge
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 0 && std::abs(row.x) > 1.0) leader_out_of_plane = true;
+  }
+  EXPECT_TRUE(leader_out_of_plane);
+}
+
 TEST(Scenarios, PartitionMediumPassesOver) {
   ExpectAccomplished("partition-medium", 5);
   const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");

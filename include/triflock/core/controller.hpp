@@ -34,7 +34,8 @@ inline constexpr int kModeCount = 9;
 const char* ModeName(Mode mode);
 
 // Search plane of the planner (the paper's 3D-to-two-planes split).
-enum class Phase : std::uint8_t { kXY = 0, kYZ = 1 };
+// kXZ: the out-of-plane fallback once a YZ search has circled its plane both ways
+enum class Phase : std::uint8_t { kXY = 0, kYZ = 1, kXZ = 2 };
 
 // Sensor reading meaning "nothing inside the cone within range".
 inline constexpr double kNoReading = -1.0;
@@ -112,7 +113,7 @@ struct ControllerState {
   double last_heard_s = 0.0;    // formation: when the leader was last heard
   double next_heartbeat_s = 0.0;
   double hold_z = 0.0;          // phase-held: m, XY-phase altitude
-  double hold_x = 0.0;          // phase-held: m, YZ-phase x
+  double hold_x = 0.0;          // phase-held: m, YZ-phase x (XZ phase: its y)
   double climb_min_z = 0.0;     // EPBHA: m, a climb goes at least this high (above a box's lid)
   double best_cost = 0.0;       // EPBHA: lowest goal cost seen for the current goal
   double next_beacon_s = 0.0;   // messaging: when the dissolve is repeated next
