@@ -219,19 +219,29 @@ TEST(Scenarios, LargeFormationSettlesWhereItsSlotIsAgainstAWall) {
   EXPECT_EQ(at_end, 40);
 }
 
+// Flies tests/data/flights/NAME.yaml into a fresh folder; expects success with
+// every UAV at its goal and no collision. Returns the folder.
+fs::path FlyTestFlight(const std::string& name, int uavs) {
+  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / (name + ".yaml");
+  const fs::path dir = FreshDir(name);
+  const Result r = RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << name << ": " << r.stderr_text;
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_TRUE(m["success"].get<bool>()) << name;
+  EXPECT_EQ(m["goals_reached"].get<int>(), uavs) << name;
+  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0) << name;
+  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0) << name;
+  return dir;
+}
+
 // Waypoints, individual goals, assembly from scattered starts and a long wall
 // with one open end: after the team goal the relay UAV 1 meets the wall on its
 // way back to its held slot and follows it toward the closed end; eight
 // spacings on it turns and goes the other way (before that rule it followed
 // the wall and the arena's faces all the way round, to x = -4.7).
 TEST(Scenarios, DissolvedRelayTurnsBackFromALongWall) {
-  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "long-wall-relay.yaml";
-  const fs::path dir = FreshDir("long-wall-relay");
-  const Result r = RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const fs::path dir = FlyTestFlight("long-wall-relay", 9);
   const auto m = ReadJson(dir / "metrics.json");
-  EXPECT_TRUE(m["success"].get<bool>());
-  EXPECT_EQ(m["goals_reached"].get<int>(), 9);
   const double team_goal = m["time_to_goal_s"].get<double>();
   double min_x = 1e9;
   for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
@@ -244,15 +254,7 @@ TEST(Scenarios, DissolvedRelayTurnsBackFromALongWall) {
 // goal straight above: the YZ search (x held) circles below the first one until
 // it falls back to an XZ search, which finds each opening.
 TEST(Scenarios, CeilingOpeningOffsetInXIsFoundByTheXzFallback) {
-  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "ceiling-shaft.yaml";
-  const fs::path dir = FreshDir("ceiling-shaft");
-  const Result r = RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  const auto m = ReadJson(dir / "metrics.json");
-  EXPECT_TRUE(m["success"].get<bool>());
-  EXPECT_EQ(m["goals_reached"].get<int>(), 5);
-  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
-  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
+  const fs::path dir = FlyTestFlight("ceiling-shaft", 5);
   bool leader_out_of_plane = false;  // the leader left x = 0 to go round a ceiling's edge
   for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
     if (row.id == 0 && std::abs(row.x) > 1.0) leader_out_of_plane = true;
