@@ -200,6 +200,16 @@ void ResetManeuver(ControllerState* state) {
   state->pre_turn = 0;
 }
 
+// Boundary following turns round: the other side, the opposite heading,
+// once per maneuver (loop detection starts over).
+void TurnRound(ControllerState* state) {
+  state->side = static_cast<std::int8_t>(-state->side);
+  state->heading = Opposite(state->heading);
+  state->loop_flipped = true;
+  state->loop_power = 1;
+  state->loop_steps = 0;
+}
+
 std::int16_t StepsFor(double distance_m, double step_m) {
   const double n = std::ceil(distance_m / step_m - 1e-6);
   return static_cast<std::int16_t>(n < 0 ? 0 : (n > 1000 ? 1000 : n));
@@ -458,13 +468,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
       // or along the arena's faces); it turns and tries the other way, once
       if (is_slot && state->dissolved && !state->loop_flipped) {
         const Vec3 away = at - state->hit_point;
-        if (Dot(away, away) > 64.0 * params.spacing_m * params.spacing_m) {
-          state->side = static_cast<std::int8_t>(-state->side);
-          state->heading = Opposite(state->heading);
-          state->loop_flipped = true;
-          state->loop_power = 1;
-          state->loop_steps = 0;
-        }
+        if (Dot(away, away) > 64.0 * params.spacing_m * params.spacing_m) TurnRound(state);
       }
       // a closed loop without getting closer (Brent's cycle detection, O(1)
       // memory): the obstacle has been circled, or it moves with us (another
@@ -475,12 +479,8 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
           Abs(at.z - state->loop_mark.z) < kEps) {
         const bool static_goal = LeadsTeam(*state) || state->dissolved;
         if (static_goal && !state->loop_flipped) {
-          state->side = static_cast<std::int8_t>(-state->side);
-          state->heading = Opposite(state->heading);
-          state->loop_flipped = true;
+          TurnRound(state);
           state->hit_point = at;
-          state->loop_power = 1;
-          state->loop_steps = 0;
         } else {
           ResetManeuver(state);
           state->best_cost = cost;

@@ -34,7 +34,7 @@ inline constexpr int kModeCount = 9;
 const char* ModeName(Mode mode);
 
 // Search plane of the planner (the paper's 3D-to-two-planes split).
-// kXZ: the out-of-plane fallback once a YZ search has circled its plane both ways
+// kXZ: the out-of-plane fallback of a fixed goal whose YZ search makes no progress
 enum class Phase : std::uint8_t { kXY = 0, kYZ = 1, kXZ = 2 };
 
 // Sensor reading meaning "nothing inside the cone within range".
@@ -93,14 +93,13 @@ enum class Maneuver : std::uint8_t {
   kBackOut = 4,  // hard: back out diagonally until clear
 };
 
-// The whole memory of one controller (O(1), no pointers).
 // A position as a message carries it (floats): widened to doubles exactly.
 struct Position3f {
   float x = 0.0f, y = 0.0f, z = 0.0f;
   Vec3 ToVec3() const { return {x, y, z}; }
 };
 
-// One UAV's controller memory. Fields are ordered by size and the flags are
+// The whole memory of one controller (O(1), no pointers). Fields are ordered by size and the flags are
 // single bits, so a swarm of a million keeps 248 bytes a UAV (no padding
 // between fields); the grouping comments say what belongs together.
 struct ControllerState {
@@ -161,7 +160,6 @@ struct ControllerState {
   bool climb_failed : 1 = false;    // this maneuver found no way over the obstacle
 };
 static_assert(sizeof(ControllerState) <= 248, "controller memory per UAV");
-
 
 struct ControllerInput {
   double time_s = 0.0;
