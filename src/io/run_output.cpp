@@ -49,9 +49,9 @@ nlohmann::ordered_json OptionalNumber(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
 }
 
-nlohmann::ordered_json EventJson(const sim::Event& e) {
+nlohmann::ordered_json EventJson(const sim::Event& e, double dt) {
   nlohmann::ordered_json j;
-  j["t"] = std::round(e.t * 1e6) / 1e6;
+  j["t"] = std::round(e.Time(dt) * 1e6) / 1e6;
   j["type"] = sim::EventTypeName(e.type);
   j["uav"] = e.uav;
   if (e.type == sim::Event::Type::kCollisionUav) j["other"] = e.other;
@@ -301,7 +301,7 @@ void RunRecorder::Record(const sim::Simulation& sim) {
                                           s.formation_error_max_m, s.messages_sent));
   }
   for (const sim::Event& e : sim.events()) {
-    const auto j = EventJson(e);
+    const auto j = EventJson(e, sim.world().def.sim.dt);
     events_buffer_ += j.dump();
     events_buffer_ += '\n';
     if (report_events_.size() < kMaxReportEvents) report_events_.push_back(j);

@@ -65,6 +65,7 @@ constexpr std::uint8_t kFailing = 2;
 constexpr std::uint8_t kSeenNarrow = 1;
 constexpr std::uint8_t kSeenGoal = 2;
 constexpr std::uint8_t kSeenTouching = 4;  // touching an obstacle
+constexpr std::uint8_t kSeenPassage = 8;   // has been in a narrow passage
 // UAVs within sensing range of a UAV kept by the pair sweep for the next
 // sensing step; with more, that step asks the grid
 constexpr int kCloseSlots = 3;
@@ -122,6 +123,8 @@ struct alignas(64) Simulation::ThreadScratch {
   double min_clearance = 0.0;  // m, to the arena's faces
   double min_box_d2 = 0.0;     // m^2, to the boxes
   double formation_max2 = 0.0; // m^2
+  std::int32_t passage_uavs = 0;  // UAVs in a narrow passage for the first time
+  bool narrow = false;            // a UAV is in a narrow passage
 };
 
 Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmController> controller)
@@ -191,12 +194,12 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
 
   path_length_.assign(n, 0.0);
   wait_time_.assign(n, 0.0);
-  narrow_first_.assign(n, -1);
-  narrow_last_.assign(n, -1);
   watch_.assign(n, Watch{});
   formation_block_sq_.assign((n + kObserveBlock - 1) / kObserveBlock, 0.0);
   controller_->Init(world_);
-  events_.reserve(64);
+  // room for one event per UAV (pages are touched only when used): a
+  // swarm-wide mode change does not grow the list step by step
+  events_.reserve(std::max<std::size_t>(64, n));
   touching_now_.reserve(64);
   touching_pairs_.reserve(64);
 }
@@ -212,7 +215,7 @@ void Simulation::StartFailures() {
   // UAVs failing at this step: their controllers still tick, but from now on
   // they neither fly nor talk; they come straight down and rest
   failing_now_.clear();
-  const double t = time();
+  const auto now = static_cast<std::int32_t>(step_);
   for (; next_failure_ < world_.failures.size() && world_.failures[next_failure_].step <= step_; ++next_failure_) {
     const auto i = static_cast<std::size_t>(world_.failures[next_failure_].uav);
     if (failed_[i]) continue;
@@ -227,7 +230,7 @@ void Simulation::StartFailures() {
       }
     }
     landing_z_[i] = std::min(z_[i], rest + world_.def.uav.radius);
-    events_.push_back({t, Event::Type::kFailure, static_cast<std::int32_t>(i), -1, Mode::kFailed});
+    events_.push_back({now, static_cast<std::int32_t>(i), -1, Event::Type::kFailure, Mode::kFailed});
     if (watch_[i].seen & kSeenGoal) {
       watch_[i].seen = static_cast<std::uint8_t>(watch_[i].seen & ~kSeenGoal);
       --reached_count_;
@@ -699,6 +702,7 @@ void Simulation::SweepPairs() {
 void Simulation::Observe() {
   const auto n = static_cast<std::size_t>(world_.count);
   const double t = time();  // after this step
+  const auto now = static_cast<std::int32_t>(step_);
   const double dt = world_.def.sim.dt;
   const double radius = world_.def.uav.radius;
   const double range = world_.def.sensors.range;
@@ -722,15 +726,36 @@ void Simulation::Observe() {
     s.min_clearance = 1e300;
     s.min_box_d2 = std::numeric_limits<double>::infinity();
     s.formation_max2 = 0.0;
+    s.passage_uavs = 0;
+    s.narrow = false;
   }
   // separation, UAV-UAV contacts and who will see another UAV
   SweepPairs();
+  // new UAV-UAV contacts, in pair order (before the per-UAV events)
+  {
+    std::vector<std::uint64_t>& touching = touching_now_;
+    touching.clear();
+    for (const ThreadScratch& s : scratch_) touching.insert(touching.end(), s.touching.begin(), s.touching.end());
+    std::sort(touching.begin(), touching.end());
+    for (std::uint64_t key : touching) {
+      if (!std::binary_search(touching_pairs_.begin(), touching_pairs_.end(), key)) {
+        ++collisions_uav_;
+        events_.push_back({now, static_cast<std::int32_t>(key / n), static_cast<std::int32_t>(key % n),
+                           Event::Type::kCollisionUav, Mode::kCruise});
+      }
+    }
+    touching_pairs_.swap(touching);
+  }
 
   const auto blocks = static_cast<std::int64_t>(formation_block_sq_.size());
   const bool parallel = pool_.ChunksFor(world_.count, ThreadPool::kMinPerThread) > 1;
   pool_.ForThreads(blocks, parallel ? 1 : blocks + 1, [&](std::int64_t first, std::int64_t last, int thread) {
     const auto ta = Clock::now();
     ThreadScratch& s = scratch_[static_cast<std::size_t>(thread)];
+    // per-UAV events in id order: one pass appends them straight to the
+    // step's list (a million UAVs reporting their first mode at once would
+    // otherwise be held twice); threads keep theirs for the merge below
+    std::vector<Event>& events = parallel ? s.events : events_;
     for (auto block = static_cast<std::size_t>(first); block < static_cast<std::size_t>(last); ++block) {
       const std::size_t begin = block * kObserveBlock;
       const std::size_t end = std::min(n, begin + kObserveBlock);
@@ -761,7 +786,7 @@ void Simulation::Observe() {
         Watch w = watch_[i];
         if (touching_now && !(w.seen & kSeenTouching)) {
           ++s.collisions_obstacle;
-          s.events.push_back({t, Event::Type::kCollisionObstacle, static_cast<std::int32_t>(i), -1, mode_[i]});
+          events.push_back({now, static_cast<std::int32_t>(i), -1, Event::Type::kCollisionObstacle, mode_[i]});
         }
         w.seen = static_cast<std::uint8_t>(touching_now ? (w.seen | kSeenTouching) : (w.seen & ~kSeenTouching));
 
@@ -779,23 +804,26 @@ void Simulation::Observe() {
         const std::uint8_t flags = flags_[i];
         const bool narrow = flags & kFlagNarrow;
         if (narrow != static_cast<bool>(w.seen & kSeenNarrow)) {
-          s.events.push_back({t, narrow ? Event::Type::kNarrowEnter : Event::Type::kNarrowExit,
-                              static_cast<std::int32_t>(i), -1, mode_[i]});
+          events.push_back({now, static_cast<std::int32_t>(i), -1,
+                            narrow ? Event::Type::kNarrowEnter : Event::Type::kNarrowExit, mode_[i]});
           w.seen = static_cast<std::uint8_t>(narrow ? (w.seen | kSeenNarrow) : (w.seen & ~kSeenNarrow));
         }
         if (narrow) {
-          if (narrow_first_[i] < 0) narrow_first_[i] = static_cast<std::int32_t>(step_);
-          narrow_last_[i] = static_cast<std::int32_t>(step_);
+          s.narrow = true;
+          if (!(w.seen & kSeenPassage)) {
+            w.seen |= kSeenPassage;
+            ++s.passage_uavs;
+          }
         }
 
         if (flags & kFlagRepaired) {
           ++s.repairs;
-          s.events.push_back({t, Event::Type::kRepair, static_cast<std::int32_t>(i), leader_[i], mode_[i]});
+          events.push_back({now, static_cast<std::int32_t>(i), leader_[i], Event::Type::kRepair, mode_[i]});
         }
         if ((flags & kFlagGoal) && !(w.seen & kSeenGoal) && !fallen) {
           w.seen |= kSeenGoal;
           ++s.reached;
-          s.events.push_back({t, Event::Type::kGoalReached, static_cast<std::int32_t>(i), -1, mode_[i]});
+          events.push_back({now, static_cast<std::int32_t>(i), -1, Event::Type::kGoalReached, mode_[i]});
         }
 
         // mode events, debounced so a one-step hover between moves is not an event
@@ -805,8 +833,7 @@ void Simulation::Observe() {
           w.mode_since = static_cast<std::int32_t>(step_);
         } else if (w.current != w.reported && step_ - w.mode_since >= kModeDebounceSteps) {
           w.reported = w.current;
-          s.events.push_back({static_cast<double>(w.mode_since) * dt, Event::Type::kMode, static_cast<std::int32_t>(i),
-                              -1, w.current});
+          events.push_back({w.mode_since, static_cast<std::int32_t>(i), -1, Event::Type::kMode, w.current});
         }
         watch_[i] = w;
 
@@ -814,7 +841,7 @@ void Simulation::Observe() {
         // formation; the first in id order counts (merged below)
         if (!fallen && leader_[i] < 0 && (flags & kFlagDissolved) &&
             !team_at_goal_[static_cast<std::size_t>(world_.team_of[i])]) {
-          s.team_events.push_back({t, Event::Type::kTeamGoal, static_cast<std::int32_t>(i), -1, mode_[i]});
+          s.team_events.push_back({now, static_cast<std::int32_t>(i), -1, Event::Type::kTeamGoal, mode_[i]});
         }
       }
       formation_block_sq_[block] = formation_sq;
@@ -825,13 +852,10 @@ void Simulation::Observe() {
   // merge the threads' results in thread order (= UAV id order)
   const auto t2 = Clock::now();
   double min_sep2 = std::numeric_limits<double>::infinity();
-  std::vector<std::uint64_t>& touching = touching_now_;
-  touching.clear();
   double formation_max = 0.0;
   std::int64_t followers = 0;
   for (const ThreadScratch& s : scratch_) {
     min_sep2 = std::min(min_sep2, s.min_sep2);
-    touching.insert(touching.end(), s.touching.begin(), s.touching.end());
     min_clearance_ = std::min(min_clearance_, s.min_clearance);
     if (s.min_box_d2 < std::numeric_limits<double>::infinity()) {
       min_clearance_ = std::min(min_clearance_, std::sqrt(s.min_box_d2));
@@ -841,18 +865,16 @@ void Simulation::Observe() {
     followers += s.followers;
     reached_count_ += s.reached;
     repairs_ += s.repairs;
-  }
-  if (min_sep2 > world_.uav_cell_m * world_.uav_cell_m) min_sep2 = std::numeric_limits<double>::infinity();
-  std::sort(touching.begin(), touching.end());
-  for (std::uint64_t key : touching) {
-    if (!std::binary_search(touching_pairs_.begin(), touching_pairs_.end(), key)) {
-      ++collisions_uav_;
-      events_.push_back({t, Event::Type::kCollisionUav, static_cast<std::int32_t>(key / n),
-                         static_cast<std::int32_t>(key % n), Mode::kCruise});
+    passage_uavs_ += s.passage_uavs;
+    if (s.narrow) {
+      if (narrow_first_ < 0) narrow_first_ = step_;
+      narrow_last_ = step_;
     }
   }
-  touching_pairs_.swap(touching);
-  for (const ThreadScratch& s : scratch_) events_.insert(events_.end(), s.events.begin(), s.events.end());
+  if (min_sep2 > world_.uav_cell_m * world_.uav_cell_m) min_sep2 = std::numeric_limits<double>::infinity();
+  if (parallel) {
+    for (const ThreadScratch& s : scratch_) events_.insert(events_.end(), s.events.begin(), s.events.end());
+  }
   for (const ThreadScratch& s : scratch_) {
     for (const Event& e : s.team_events) {
       const auto team = static_cast<std::size_t>(world_.team_of[static_cast<std::size_t>(e.uav)]);
@@ -948,15 +970,11 @@ Metrics Simulation::metrics() const {
     m.follower_wait_max_s = std::max(m.follower_wait_max_s, wait_time_[i]);
   }
   m.follower_wait_mean_s = follower_count_ > 0 ? wait_sum / static_cast<double>(follower_count_) : 0.0;
-  double first = 1e300;
-  double last = -1.0;
+  // the first and last time any UAV was in a passage (the time() of those steps)
+  m.passage_uavs = passage_uavs_;
   const double dt = world_.def.sim.dt;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (narrow_first_[i] < 0) continue;
-    ++m.passage_uavs;
-    first = std::min(first, static_cast<double>(narrow_first_[i]) * dt);  // the time() of that step
-    last = std::max(last, static_cast<double>(narrow_last_[i]) * dt);
-  }
+  const double first = static_cast<double>(narrow_first_) * dt;
+  const double last = static_cast<double>(narrow_last_) * dt;
   if (m.passage_uavs >= 2 && last > first) m.passage_flow_uavs_per_s = m.passage_uavs / (last - first);
   m.sensor_faults = controller_->FaultCount();
   m.goals_reached = reached_count_;

@@ -115,7 +115,7 @@ void ExpectSame(const Trace& a, const Trace& b) {
   EXPECT_EQ(a.following, b.following);
   ASSERT_EQ(a.events.size(), b.events.size());
   for (std::size_t i = 0; i < a.events.size(); ++i) {
-    EXPECT_EQ(a.events[i].t, b.events[i].t);
+    EXPECT_EQ(a.events[i].step, b.events[i].step);
     EXPECT_EQ(a.events[i].type, b.events[i].type);
     EXPECT_EQ(a.events[i].uav, b.events[i].uav);
     EXPECT_EQ(a.events[i].other, b.events[i].other);

@@ -31,12 +31,16 @@ struct Event {
     kFailure,           // a UAV failed (faults.uav_failures)
     kRepair,            // a follower re-attached to another leader, or was promoted (other = new leader)
   };
-  double t = 0.0;   // s
-  Type type = Type::kMode;
+  // 16 bytes: a swarm-wide mode change is one event per UAV
+  std::int32_t step = 0;    // the step whose time() it happened at
   std::int32_t uav = 0;
-  std::int32_t other = -1;  // the other UAV of a collision
+  std::int32_t other = -1;  // the other UAV of a collision, the new leader of a repair
+  Type type = Type::kMode;
   core::Mode mode = core::Mode::kCruise;
+  // s, the time() of `step` in a flight of time step dt
+  double Time(double dt) const { return static_cast<double>(step) * dt; }
 };
+static_assert(sizeof(Event) == 16, "an event is 16 bytes");
 const char* EventTypeName(Event::Type type);
 
 struct Metrics {
@@ -198,13 +202,16 @@ class Simulation {
   std::vector<double> wait_time_;
   std::vector<std::uint64_t> touching_pairs_;  // sorted i * count + j, i < j
   std::vector<std::uint64_t> touching_now_;    // this step's pairs (reused storage)
-  std::vector<std::int32_t> narrow_first_, narrow_last_;  // steps, -1 for never
+  // narrow passages: the first and last step any UAV was in one (-1: none
+  // yet) and how many UAVs ever were (each counted once, Watch::seen)
+  std::int64_t narrow_first_ = -1, narrow_last_ = -1;
+  std::int32_t passage_uavs_ = 0;
   // what the metrics remember of each UAV between steps (one 8-byte record)
   struct Watch {
     std::int32_t mode_since = 0;             // step the current mode began
     core::Mode current = core::Mode::kWait;  // mode of the last step
     core::Mode reported = core::Mode::kWait; // last mode written as an event
-    std::uint8_t seen = 0;                   // kSeen* bits: in a passage, goal reached, touching an obstacle
+    std::uint8_t seen = 0;                   // kSeen* bits: in a passage (now, ever), goal reached, touching an obstacle
   };
   std::vector<Watch> watch_;
   std::vector<double> formation_block_sq_;   // per fixed block of UAVs: sums independent of the threads
