@@ -118,7 +118,7 @@ bool CurrentGoal(const ControllerParams& params, const ControllerState& state, V
     return true;
   }
   if (!state.has_leader_position) return false;
-  *goal = state.leader_position.ToVec3() + state.slot_offset;
+  *goal = state.leader_position.ToVec3() + SlotOffsetNow(params, state);
   *is_slot = true;
   return true;
 }
@@ -752,7 +752,11 @@ void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState*
   state->started = false;
   state->root = params.leader < 0;
   state->leader = params.leader;
-  state->slot_offset = params.slot_offset;
+}
+
+Vec3 SlotOffsetNow(const ControllerParams& params, const ControllerState& state) {
+  if (state.leader == params.leader || state.leader < 0 || !params.team_slots) return params.slot_offset;
+  return params.team_slots[params.id - params.team_first] - params.team_slots[state.leader - params.team_first];
 }
 
 namespace {
@@ -764,8 +768,11 @@ void Repair(const ControllerParams& params, ControllerState* state, double now) 
   const std::int32_t failed = state->leader;
   std::int32_t next = -1;
   const bool root_failed = state->leader_is_root && state->heard;
-  if (!root_failed && params.links && failed >= 0 && failed < params.count) {
-    next = params.links[failed].leader;
+  // plan entries are the team's, from its first UAV on
+  const std::int32_t first = params.team_first;
+  if (!root_failed && params.links && failed - first >= 0 && failed - first < params.count) {
+    next = params.links[failed - first].leader;
+    if (next >= 0) next += first;
   }
   if (next < 0 && !root_failed) {
     // the top of the plan, never heard as the team's leader: out of radio
@@ -777,9 +784,9 @@ void Repair(const ControllerParams& params, ControllerState* state, double now) 
   }
   if (next < 0 && params.links) {
     // the team leader failed: its lowest-id follower in the plan leads now
-    for (std::int32_t i = 0; i < params.count; ++i) {
-      if (params.links[i].leader == failed && i != failed) {
-        next = i;
+    for (std::int32_t k = 0; k < params.count; ++k) {
+      if (params.links[k].leader == failed - first && k != failed - first) {
+        next = first + k;
         break;
       }
     }
@@ -801,8 +808,7 @@ void Repair(const ControllerParams& params, ControllerState* state, double now) 
     state->stall = 0;
     return;
   }
-  state->leader = next;
-  state->slot_offset = params.team_slots[params.id] - params.team_slots[next];
+  state->leader = next;  // SlotOffsetNow: its slot from the team plan
   // hover until the new leader's next position: its heartbeats carry none
   state->has_leader_position = false;
   state->leader_sequence = 0;
@@ -954,7 +960,7 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
   out.target = state->target;
   out.speed_mps = SpeedFor(params, *state);
   out.leader = state->root ? -1 : state->leader;
-  out.slot_offset = state->slot_offset;
+  out.slot_offset = state->root ? Vec3{} : SlotOffsetNow(params, *state);
   out.mode = state->mode;
   out.in_narrow = state->in_narrow;
   out.dissolved = state->dissolved;

@@ -333,11 +333,11 @@ void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool in
   data["dt"] = world.def.sim.dt;
   nlohmann::ordered_json uavs = nlohmann::ordered_json::array();
   for (std::int32_t i = 0; i < world.count; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const bool leads = world.follower_start[k + 1] > world.follower_start[k];
-    const bool follows = world.links[k].leader >= 0;
+    const bool leads = world.Relays(i);
+    const std::int32_t leader = world.Link(i).leader;
+    const bool follows = leader >= 0;
     uavs.push_back({{"id", i},
-                    {"leader", world.links[k].leader},
+                    {"leader", leader},
                     {"role", leads && follows ? "both" : (follows ? "follower" : "leader")}});
   }
   data["uavs"] = std::move(uavs);

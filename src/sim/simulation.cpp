@@ -138,9 +138,10 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   y_.resize(n);
   z_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    x_[i] = world.starts[i].x;
-    y_[i] = world.starts[i].y;
-    z_[i] = world.starts[i].z;
+    const Vec3 start = world.Start(static_cast<std::int32_t>(i));
+    x_[i] = start.x;
+    y_[i] = start.y;
+    z_[i] = start.z;
   }
   next_x_.resize(n);
   next_y_.resize(n);
@@ -149,20 +150,15 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   sensor_bits_.assign(n, 0);
   mode_.assign(n, Mode::kWait);
   following_.assign(n, 0);
+  leader_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (world.links[i].leader >= 0) {
+    leader_[i] = world.Link(static_cast<std::int32_t>(i)).leader;
+    if (leader_[i] >= 0) {
       following_[i] = 1;
       ++follower_count_;
     }
   }
   flags_.assign(n, 0);
-  leader_.resize(n);
-  slot_offset_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const core::FormationLink link = world.links[i];
-    leader_[i] = link.leader;
-    slot_offset_[i] = link.leader < 0 ? Vec3{} : world.slot_offset_of_side[static_cast<int>(link.side)];
-  }
   failed_.assign(n, 0);
   if (!world.failures.empty()) landing_z_.assign(n, 0.0);
   failing_now_.reserve(world.failures.size());
@@ -512,7 +508,6 @@ void Simulation::SenseThinkIntegrate() {
         flags_[i] = static_cast<std::uint8_t>((o.in_narrow ? kFlagNarrow : 0) | (o.goal_reached ? kFlagGoal : 0) |
                                               (o.dissolved ? kFlagDissolved : 0) | (o.repaired ? kFlagRepaired : 0));
         leader_[i] = o.leader;
-        slot_offset_[i] = o.slot_offset;
         sending_[i] = o.send ? 1 : 0;
         if (o.send) {
           outbox_[i] = o.message;
@@ -791,8 +786,9 @@ void Simulation::Observe() {
         w.seen = static_cast<std::uint8_t>(touching_now ? (w.seen | kSeenTouching) : (w.seen & ~kSeenTouching));
 
         if (following_[i]) {
-          const auto l = static_cast<std::size_t>(leader_[i]);
-          const Vec3 slot = Vec3{x_[l], y_[l], z_[l]} + slot_offset_[i];
+          const std::int32_t leader = leader_[i];
+          const auto l = static_cast<std::size_t>(leader);
+          const Vec3 slot = Vec3{x_[l], y_[l], z_[l]} + world_.SlotOffset(static_cast<std::int32_t>(i), leader);
           const Vec3 e = p - slot;
           const double e2 = core::Dot(e, e);
           formation_sq += e2;
@@ -965,7 +961,7 @@ Metrics Simulation::metrics() const {
   m.message_bytes = messages_sent_ * static_cast<std::int64_t>(core::kMessageBytes);
   double wait_sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (world_.links[i].leader < 0) continue;
+    if (world_.Link(static_cast<std::int32_t>(i)).leader < 0) continue;
     wait_sum += wait_time_[i];
     m.follower_wait_max_s = std::max(m.follower_wait_max_s, wait_time_[i]);
   }

@@ -36,25 +36,17 @@ std::vector<Vec3> SlotsFromTeam(const WorldDef& def, const std::vector<core::For
   return slots;
 }
 
-// Everything that follows from the links, slots, starts and teams already in `w`.
+// Everything that follows from the plan, starts and teams already in `w`.
 void FinishWorld(World& w) {
   const WorldDef& def = w.def;
-  const auto n = static_cast<std::size_t>(w.count);
+  const auto plan = w.plan_links.size();
 
-  // followers of each UAV (CSR, in id order)
-  w.follower_start.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (w.links[i].leader >= 0) ++w.follower_start[static_cast<std::size_t>(w.links[i].leader) + 1];
-  }
-  for (std::size_t i = 1; i <= n; ++i) w.follower_start[i] += w.follower_start[i - 1];
-  w.follower_ids.resize(static_cast<std::size_t>(w.follower_start[n]));
-  {
-    std::vector<std::int32_t> fill(w.follower_start.begin(), w.follower_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (w.links[i].leader < 0) continue;
-      w.follower_ids[static_cast<std::size_t>(fill[static_cast<std::size_t>(w.links[i].leader)]++)] =
-          static_cast<std::int32_t>(i);
-    }
+  // the lowest follower of each plan entry (a team of n entries relays from
+  // entry k when that follower is below n)
+  w.plan_first_follower.assign(plan, -1);
+  for (std::size_t k = plan; k-- > 1;) {
+    const std::int32_t leader = w.plan_links[k].leader;
+    if (leader >= 0) w.plan_first_follower[static_cast<std::size_t>(leader)] = static_cast<std::int32_t>(k);
   }
 
   const double half = def.sensors.fov_deg * 0.5 * core::kPi / 180.0;
@@ -88,9 +80,8 @@ void FinishWorld(World& w) {
   p.spacing_m = def.swarm.spacing;
   p.slot_tolerance_m = def.swarm.slot_tolerance;
   // the formation plan, for repairs (moving World keeps the vectors' buffers)
-  p.links = w.links.data();
-  p.team_slots = w.slot_from_team.data();
-  p.count = w.count;
+  p.links = w.plan_links.data();
+  p.team_slots = w.plan_slots.data();
   const double half_angle = def.swarm.half_angle_deg * core::kPi / 180.0;
   w.slot_offset_of_side[0] = core::SlotOffset(core::Side::kLeft, def.swarm.spacing, half_angle);
   w.slot_offset_of_side[1] = core::SlotOffset(core::Side::kRight, def.swarm.spacing, half_angle);
@@ -99,13 +90,13 @@ void FinishWorld(World& w) {
   // layer; a layer is a whole number of lattice steps of at least 1.5 radii
   const double row_pitch = 2.0 * def.swarm.spacing * std::sin(half_angle);
   w.layer_m = row_pitch > 0.0 ? def.planner.step * std::ceil(1.5 * def.uav.radius / def.planner.step - 1e-9) : 0.0;
-  w.layer_index.assign(n, 0.0f);
+  w.plan_layer.assign(plan, 0.0f);
   if (row_pitch > 0.0) {
-    for (std::size_t i = 0; i < n; ++i) {
-      w.layer_index[i] = static_cast<float>(std::round(2.0 * w.slot_from_team[i].y / row_pitch));
+    for (std::size_t k = 0; k < plan; ++k) {
+      w.plan_layer[k] = static_cast<float>(std::round(2.0 * w.plan_slots[k].y / row_pitch));
     }
   }
-  w.has_individual.assign(n, 0);
+  w.has_individual.assign(static_cast<std::size_t>(w.count), 0);
   for (const IndividualGoal& g : w.individual) w.has_individual[static_cast<std::size_t>(g.uav)] = 1;
 
   // failures, in time order (ties by UAV id)
@@ -122,13 +113,20 @@ void FinishWorld(World& w) {
 void World::PatchParams(std::int32_t i, core::ControllerParams* params) const {
   core::ControllerParams& p = *params;
   const auto k = static_cast<std::size_t>(i);
-  const core::FormationLink link = links[k];
-  const auto team = static_cast<std::size_t>(team_of[k]);
+  const std::int32_t t = team_of[k];
+  const auto team = static_cast<std::size_t>(t);
+  const std::int32_t first = team_leader[team];
+  const auto entry = static_cast<std::size_t>(i - first);
+  core::FormationLink link = plan_links[entry];
+  if (link.leader >= 0) link.leader += first;
+  const std::int32_t size = TeamSize(t);
   p.id = i;
   p.leader = link.leader;
   p.slot_offset = link.leader < 0 ? Vec3{} : slot_offset_of_side[static_cast<int>(link.side)];
-  p.layer_offset_m = static_cast<double>(layer_index[k]) * layer_m;
-  p.relays = follower_start[k + 1] > follower_start[k];
+  p.layer_offset_m = static_cast<double>(plan_layer[entry]) * layer_m;
+  p.relays = plan_first_follower[entry] >= 0 && plan_first_follower[entry] < size;
+  p.count = size;
+  p.team_first = first;
   p.waypoints = waypoints.data() + team_waypoint_start[team];  // moving World keeps the vector's buffer
   p.waypoint_count = team_waypoint_start[team + 1] - team_waypoint_start[team];
   p.depart_time_s = link.leader < 0 ? team_depart_s[team] : 0.0;
@@ -158,8 +156,9 @@ World BuildWorld(const WorldDef& def) {
   if (w.count <= 0) throw std::invalid_argument("swarm.count must be positive");
   if (def.mission.waypoints.empty()) throw std::invalid_argument("mission needs a goal");
   const auto n = static_cast<std::size_t>(w.count);
-  w.links = FullLinks(def);
-  w.slot_from_team = SlotsFromTeam(def, w.links);
+  // one team: the plan is the whole swarm's
+  w.plan_links = FullLinks(def);
+  w.plan_slots = SlotsFromTeam(def, w.plan_links);
   w.starts = StartPositions(def);
 
   // one team, rooted at UAV 0
@@ -171,7 +170,7 @@ World BuildWorld(const WorldDef& def) {
   double depart = 0.0;
   if (!def.swarm.starts.empty()) {
     for (std::size_t i = 1; i < n; ++i) {
-      const Vec3 d = (def.swarm.leader_start + w.slot_from_team[i]) - w.starts[i];
+      const Vec3 d = (def.swarm.leader_start + w.plan_slots[i]) - w.starts[i];
       const double manhattan = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
       depart = std::max(depart, 2.0 * manhattan / def.uav.speed + 2.0);
     }
@@ -218,25 +217,20 @@ World BuildGroupWorld(const WorldDef& base, std::span<const GroupDef> groups) {
   core::SlotPositions(largest, group_links.data(), base.swarm.spacing, base.swarm.half_angle_deg * core::kPi / 180.0,
                       group_slots.data(), scratch.data());
 
-  w.links.resize(count);
-  w.slot_from_team.resize(count);
-  w.starts.resize(count);
+  // every team flies a prefix of the largest one's plan
+  w.plan_links = std::move(group_links);
+  w.plan_slots = std::move(group_slots);
   w.team_of.resize(count);
   w.team_leader.resize(groups.size());
+  w.team_start.resize(groups.size());
   w.team_waypoint_start.resize(groups.size() + 1);
   w.waypoints.resize(groups.size());
   w.team_depart_s.assign(groups.size(), 0.0);
   std::size_t first = 0;
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    for (std::size_t k = 0; k < static_cast<std::size_t>(groups[g].size); ++k) {
-      core::FormationLink link = group_links[k];
-      if (link.leader >= 0) link.leader += static_cast<std::int32_t>(first);
-      w.links[first + k] = link;
-      w.slot_from_team[first + k] = group_slots[k];
-      w.starts[first + k] = groups[g].leader_start + group_slots[k];
-      w.team_of[first + k] = static_cast<std::int32_t>(g);
-    }
+    std::fill_n(w.team_of.begin() + static_cast<std::ptrdiff_t>(first), groups[g].size, static_cast<std::int32_t>(g));
     w.team_leader[g] = static_cast<std::int32_t>(first);
+    w.team_start[g] = groups[g].leader_start;
     w.team_waypoint_start[g] = static_cast<std::int32_t>(g);
     w.waypoints[g] = groups[g].goal;
     first += static_cast<std::size_t>(groups[g].size);

@@ -33,13 +33,15 @@ TEST(GroupWorld, TrianglesOfThreeWithTheirOwnLeadersAndGoals) {
   ASSERT_EQ(world.count, 8);
   ASSERT_EQ(world.team_count(), 3);
   EXPECT_EQ(world.team_leader, (std::vector<std::int32_t>{0, 3, 6}));
-  for (std::int32_t root : world.team_leader) EXPECT_EQ(world.links[static_cast<std::size_t>(root)].leader, -1);
-  EXPECT_EQ(world.links[1].leader, 0);
-  EXPECT_EQ(world.links[2].leader, 0);
-  EXPECT_EQ(world.links[4].leader, 3);
-  EXPECT_EQ(world.links[7].leader, 6);
+  for (std::int32_t root : world.team_leader) EXPECT_EQ(world.Link(root).leader, -1);
+  EXPECT_EQ(world.Link(1).leader, 0);
+  EXPECT_EQ(world.Link(2).leader, 0);
+  EXPECT_EQ(world.Link(4).leader, 3);
+  EXPECT_EQ(world.Link(7).leader, 6);
+  EXPECT_EQ(world.TeamSize(2), 2);
   // followers start on their slots behind their own leader
-  EXPECT_EQ(world.starts[4], world.starts[3] + world.slot_offset_of_side[static_cast<int>(world.links[4].side)]);
+  EXPECT_EQ(world.Start(4), world.Start(3) + world.slot_offset_of_side[static_cast<int>(world.Link(4).side)]);
+  EXPECT_EQ(world.Start(7), (Vec3{0, 5, 1.2}) + world.Slot(7));
   // each UAV's parameters carry its team's goal
   EXPECT_EQ(world.Params(3).waypoints[0], (Vec3{12, 2, 1.5}));
   EXPECT_EQ(world.Params(4).waypoints[0], (Vec3{12, 2, 1.5}));
@@ -69,6 +71,33 @@ TEST(GroupWorld, EveryTeamReachesItsOwnGoal) {
   const double d3 = std::hypot(sim.x()[3] - 5.0, sim.y()[3] - 4.0);
   EXPECT_LE(d0, 0.11);
   EXPECT_LE(d3, 0.11);
+}
+
+TEST(GroupWorld, AFailedTeamLeaderIsReplacedFromItsOwnTeam) {
+  // the second team's leader fails on the way: its lowest-id follower (4)
+  // takes the lead and the other (5) re-attaches to it; the first team flies on
+  const std::vector<GroupDef> groups = {{{0, -5, 1.2}, {8, -5, 1.2}, 3}, {{0, 3, 1.2}, {8, 4, 1.2}, 3}};
+  WorldDef def = OpenArena();
+  def.faults.uav_failures = {{3, 2.0}};
+  const World world = BuildGroupWorld(def, groups);
+  Simulation sim(world, 1);
+  std::vector<std::pair<std::int32_t, std::int32_t>> repairs;  // uav, new leader
+  while (!sim.Finished()) {
+    sim.Step();
+    for (const Event& e : sim.events()) {
+      if (e.type == Event::Type::kRepair) repairs.emplace_back(e.uav, e.other);
+    }
+  }
+  const std::vector<std::pair<std::int32_t, std::int32_t>> expected = {{4, -1}, {5, 4}};
+  EXPECT_EQ(repairs, expected);
+  EXPECT_EQ(sim.leaders()[5], 4);
+  // the slot 5 holds now is its plan slot relative to 4's
+  EXPECT_EQ(world.SlotOffset(5, 4), world.Slot(5) - world.Slot(4));
+  const Metrics m = sim.metrics();
+  EXPECT_EQ(m.uav_failures, 1);
+  EXPECT_EQ(m.repairs, 2);
+  EXPECT_TRUE(m.success);  // every surviving UAV at its goal
+  EXPECT_LE(std::hypot(sim.x()[4] - 8.0, sim.y()[4] - 4.0), 0.11);
 }
 
 // Everything a step produces, bit for bit.

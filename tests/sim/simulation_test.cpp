@@ -120,7 +120,7 @@ TEST(Simulation, StartsOnTheSlotsOfTheFormation) {
   const World world = BuildWorld(SwarmWorld(5));
   const Simulation sim(world, 1);
   for (std::int32_t i = 0; i < 5; ++i) {
-    const Vec3 slot = world.def.swarm.leader_start + world.slot_from_team[static_cast<std::size_t>(i)];
+    const Vec3 slot = world.def.swarm.leader_start + world.Slot(i);
     EXPECT_EQ(sim.x()[static_cast<std::size_t>(i)], slot.x);
     EXPECT_EQ(sim.y()[static_cast<std::size_t>(i)], slot.y);
     EXPECT_EQ(sim.z()[static_cast<std::size_t>(i)], slot.z);

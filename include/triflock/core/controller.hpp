@@ -76,10 +76,13 @@ struct ControllerParams {
   Vec3 individual_goal;
   double depart_time_s = 0.0;            // team leader: hover until then (followers assemble)
   double dissolve_repeat_s = 1.0;        // dissolve beacon period after the team goal
-  // the formation plan (caller-owned, read only), for repairing the tree
-  const FormationLink* links = nullptr;  // count entries, links[0].leader = -1
-  const Vec3* team_slots = nullptr;      // m, every UAV's slot relative to UAV 0
-  std::int32_t count = 0;
+  // the team's formation plan (caller-owned, read only), for repairing the
+  // tree: entry k is UAV team_first + k, and so are the leaders it names
+  // (links[0].leader = -1: the team's first UAV leads it)
+  const FormationLink* links = nullptr;  // count entries
+  const Vec3* team_slots = nullptr;      // m, every team member's slot relative to the team's first UAV
+  std::int32_t count = 0;                // UAVs in the team
+  std::int32_t team_first = 0;           // id of the team's first UAV
   double heartbeat_s = 0.5;              // a leader's alive beacon when it has sent nothing else
   double failure_timeout_s = 3.0;        // silence after which a follower deems its leader failed
 };
@@ -100,13 +103,12 @@ struct Position3f {
 };
 
 // The whole memory of one controller (O(1), no pointers). Fields are ordered by size and the flags are
-// single bits, so a swarm of a million keeps 248 bytes a UAV (no padding
+// single bits, so a swarm of a million keeps 224 bytes a UAV (no padding
 // between fields); the grouping comments say what belongs together.
 struct ControllerState {
   // --- 8-byte fields
   Vec3 target;                  // m, current commanded lattice coordinate
   Vec3 origin;                  // m, the coordinate the current move started from
-  Vec3 slot_offset;             // formation: m, the slot relative to `leader` (changed by repairs)
   Vec3 hit_point;               // EPBHA: m, where the current follow began
   Vec3 loop_mark;               // EPBHA: m, Brent cycle detection: the remembered coordinate
   double last_heard_s = 0.0;    // formation: when the leader was last heard
@@ -159,7 +161,12 @@ struct ControllerState {
   bool loop_flipped : 1 = false;    // the team leader has tried the other way round
   bool climb_failed : 1 = false;    // this maneuver found no way over the obstacle
 };
-static_assert(sizeof(ControllerState) <= 248, "controller memory per UAV");
+static_assert(sizeof(ControllerState) <= 224, "controller memory per UAV");
+
+// m, the slot of a follower relative to the leader it follows now: the
+// plan's (params.slot_offset) while that is its planned leader, else (after a
+// repair) the difference of the two UAVs' slots in the team plan.
+Vec3 SlotOffsetNow(const ControllerParams& params, const ControllerState& state);
 
 struct ControllerInput {
   double time_s = 0.0;

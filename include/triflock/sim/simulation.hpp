@@ -158,7 +158,6 @@ class Simulation {
   std::vector<std::uint8_t> following_;
   std::vector<std::uint8_t> flags_;          // kFlag* bits of the last controller output
   std::vector<std::int32_t> leader_;         // the last output's leader (-1: leads its team)
-  std::vector<Vec3> slot_offset_;            // m, the last output's slot relative to that leader
   std::vector<std::uint8_t> failed_;         // 1 once failed (faults.uav_failures): lands and stays
   std::vector<std::int32_t> failing_now_;    // UAVs failing at this step (their outputs are replaced)
   std::vector<double> landing_z_;            // m, where a failed UAV comes to rest (worlds with failures)

@@ -18,7 +18,12 @@
 namespace triflock::sim {
 
 // Move-only: the parameters handed to the controllers point into `waypoints`,
-// `links` and `slot_from_team`.
+// `plan_links` and `plan_slots`.
+//
+// Memory is what a UAV needs alone (its team, whether it has its own goal):
+// what every team shares (the formation plan) and what each team has (its
+// start, goal, first UAV) is kept once, so a million UAVs in small teams
+// cost some 26 bytes each here.
 struct World {
   World() = default;
   World(World&&) = default;
@@ -28,11 +33,16 @@ struct World {
 
   WorldDef def;
   std::int32_t count = 0;                       // UAVs
-  std::vector<core::FormationLink> links;       // count entries; leader -1 for each team's leader
-  std::vector<std::int32_t> follower_start;     // CSR: followers of i are
-  std::vector<std::int32_t> follower_ids;       //   follower_ids[follower_start[i] .. follower_start[i+1])
-  std::vector<Vec3> slot_from_team;             // m, slot of each UAV relative to its team's leader
-  std::vector<Vec3> starts;                     // m, start position of each UAV
+  // the formation plan of a team: entry k is the team's k-th UAV (from its
+  // first, the team leader), leaders named team-relative (-1 for entry 0). A
+  // team of n UAVs flies the first n entries (the lattice layout of a smaller
+  // team is a prefix of a larger one's).
+  std::vector<core::FormationLink> plan_links;
+  std::vector<Vec3> plan_slots;                 // m, entry k's slot relative to entry 0
+  std::vector<float> plan_layer;                // entry k's passage layer (a whole number, exact in a float)
+  std::vector<std::int32_t> plan_first_follower;  // lowest entry that follows entry k, -1 for none
+  std::vector<Vec3> starts;                     // m, start of each UAV (one team); empty: team_start + slot
+  std::vector<Vec3> team_start;                 // m, per team: its leader's start (group worlds)
   ObstacleIndex obstacles;
   struct Failure {
     std::int64_t step;   // the first step the UAV no longer flies
@@ -40,10 +50,11 @@ struct World {
   };
   std::vector<Failure> failures;                // faults.uav_failures in time order
 
-  // teams: team t is led by team_leader[t] and visits
+  // teams: team t is UAVs team_leader[t] .. team_leader[t] + team size - 1,
+  // led by the first, and visits
   // waypoints[team_waypoint_start[t] .. team_waypoint_start[t+1]) in order
   std::vector<std::int32_t> team_of;            // per UAV
-  std::vector<std::int32_t> team_leader;        // per team
+  std::vector<std::int32_t> team_leader;        // per team: its first UAV
   std::vector<std::int32_t> team_waypoint_start;
   std::vector<Vec3> waypoints;
   std::vector<double> team_depart_s;            // s, the team leader hovers until then
@@ -53,7 +64,6 @@ struct World {
   core::ControllerParams base_params;
   Vec3 slot_offset_of_side[2];                  // m, a follower's slot relative to its leader
   double layer_m = 0.0;                         // m, one altitude layer of a narrow passage
-  std::vector<float> layer_index;               // per UAV: its layer (a whole number, exact in a float)
   std::vector<IndividualGoal> individual;       // sorted by UAV
   std::vector<std::uint8_t> has_individual;     // per UAV
 
@@ -67,6 +77,44 @@ struct World {
   double uav_cell_m = 1.0;                      // separation is exact below this distance
 
   std::int32_t team_count() const { return static_cast<std::int32_t>(team_leader.size()); }
+  std::int32_t TeamSize(std::int32_t team) const {
+    const auto t = static_cast<std::size_t>(team);
+    return (t + 1 < team_leader.size() ? team_leader[t + 1] : count) - team_leader[t];
+  }
+  // UAV i's link of the plan, with its leader's id (-1: it leads its team)
+  core::FormationLink Link(std::int32_t i) const {
+    const std::int32_t first = team_leader[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])];
+    core::FormationLink link = plan_links[static_cast<std::size_t>(i - first)];
+    if (link.leader >= 0) link.leader += first;
+    return link;
+  }
+  // m, UAV i's slot relative to its team's leader
+  Vec3 Slot(std::int32_t i) const {
+    const std::int32_t first = team_leader[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])];
+    return plan_slots[static_cast<std::size_t>(i - first)];
+  }
+  // m, where UAV i starts
+  Vec3 Start(std::int32_t i) const {
+    if (!starts.empty()) return starts[static_cast<std::size_t>(i)];
+    return team_start[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])] + Slot(i);
+  }
+  // UAV i leads followers of its own in the plan
+  bool Relays(std::int32_t i) const {
+    const auto team = team_of[static_cast<std::size_t>(i)];
+    const std::int32_t first = team_leader[static_cast<std::size_t>(team)];
+    const std::int32_t f = plan_first_follower[static_cast<std::size_t>(i - first)];
+    return f >= 0 && f < TeamSize(team);
+  }
+  // m, the slot of follower i relative to `leader`, the UAV it follows now:
+  // the plan's offset for its planned leader, else (after a repair) the
+  // difference of the two UAVs' slots in the team plan. The controllers fly
+  // to this slot, and the formation error is measured from it.
+  Vec3 SlotOffset(std::int32_t i, std::int32_t leader) const {
+    const std::int32_t first = team_leader[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])];
+    const core::FormationLink link = plan_links[static_cast<std::size_t>(i - first)];
+    if (link.leader >= 0 && link.leader + first == leader) return slot_offset_of_side[static_cast<int>(link.side)];
+    return plan_slots[static_cast<std::size_t>(i - first)] - plan_slots[static_cast<std::size_t>(leader - first)];
+  }
   // The controller parameters of UAV i (the same values for the whole flight).
   void FillParams(std::int32_t i, core::ControllerParams* params) const {
     *params = base_params;
