@@ -960,7 +960,6 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
   out.target = state->target;
   out.speed_mps = SpeedFor(params, *state);
   out.leader = state->root ? -1 : state->leader;
-  out.slot_offset = state->root ? Vec3{} : SlotOffsetNow(params, *state);
   out.mode = state->mode;
   out.in_narrow = state->in_narrow;
   out.dissolved = state->dissolved;

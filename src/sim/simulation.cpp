@@ -58,6 +58,8 @@ constexpr std::uint8_t kFlagNarrow = 1;
 constexpr std::uint8_t kFlagGoal = 2;
 constexpr std::uint8_t kFlagDissolved = 4;
 constexpr std::uint8_t kFlagRepaired = 8;
+// slot_side_: the slot of a follower is neither side's offset of the plan
+constexpr std::uint8_t kSlotFromPlan = 2;
 // failed_: failed at an earlier step, or failing at this one
 constexpr std::uint8_t kFailed = 1;
 constexpr std::uint8_t kFailing = 2;
@@ -151,8 +153,11 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   mode_.assign(n, Mode::kWait);
   following_.assign(n, 0);
   leader_.resize(n);
+  slot_side_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    leader_[i] = world.Link(static_cast<std::int32_t>(i)).leader;
+    const core::FormationLink link = world.Link(static_cast<std::int32_t>(i));
+    leader_[i] = link.leader;
+    slot_side_[i] = static_cast<std::uint8_t>(link.side);
     if (leader_[i] >= 0) {
       following_[i] = 1;
       ++follower_count_;
@@ -507,7 +512,12 @@ void Simulation::SenseThinkIntegrate() {
         mode_[i] = o.mode;
         flags_[i] = static_cast<std::uint8_t>((o.in_narrow ? kFlagNarrow : 0) | (o.goal_reached ? kFlagGoal : 0) |
                                               (o.dissolved ? kFlagDissolved : 0) | (o.repaired ? kFlagRepaired : 0));
-        leader_[i] = o.leader;
+        if (o.leader != leader_[i]) {
+          // a repair: the slot relative to the new leader (World::SlotOffset)
+          leader_[i] = o.leader;
+          const core::FormationLink link = world_.Link(static_cast<std::int32_t>(i));
+          slot_side_[i] = link.leader == o.leader ? static_cast<std::uint8_t>(link.side) : kSlotFromPlan;
+        }
         sending_[i] = o.send ? 1 : 0;
         if (o.send) {
           outbox_[i] = o.message;
@@ -788,7 +798,10 @@ void Simulation::Observe() {
         if (following_[i]) {
           const std::int32_t leader = leader_[i];
           const auto l = static_cast<std::size_t>(leader);
-          const Vec3 slot = Vec3{x_[l], y_[l], z_[l]} + world_.SlotOffset(static_cast<std::int32_t>(i), leader);
+          const std::uint8_t side = slot_side_[i];
+          const Vec3 offset = side < kSlotFromPlan ? world_.slot_offset_of_side[side]
+                                                   : world_.SlotOffset(static_cast<std::int32_t>(i), leader);
+          const Vec3 slot = Vec3{x_[l], y_[l], z_[l]} + offset;
           const Vec3 e = p - slot;
           const double e2 = core::Dot(e, e);
           formation_sq += e2;

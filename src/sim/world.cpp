@@ -113,23 +113,28 @@ void FinishWorld(World& w) {
 void World::PatchParams(std::int32_t i, core::ControllerParams* params) const {
   core::ControllerParams& p = *params;
   const auto k = static_cast<std::size_t>(i);
-  const std::int32_t t = team_of[k];
-  const auto team = static_cast<std::size_t>(t);
-  const std::int32_t first = team_leader[team];
-  const auto entry = static_cast<std::size_t>(i - first);
-  core::FormationLink link = plan_links[entry];
-  if (link.leader >= 0) link.leader += first;
-  const std::int32_t size = TeamSize(t);
+  // a later member of the team *params was patched for keeps the team's
+  // fields (UAVs are patched in id order, team after team)
+  std::int32_t entry = i - p.team_first;
+  if (entry <= 0 || entry >= p.count) {
+    const auto team = static_cast<std::size_t>(team_of[k]);
+    p.team_first = team_leader[team];
+    p.count = TeamSize(static_cast<std::int32_t>(team));
+    p.waypoints = waypoints.data() + team_waypoint_start[team];  // moving World keeps the vector's buffer
+    p.waypoint_count = team_waypoint_start[team + 1] - team_waypoint_start[team];
+    entry = i - p.team_first;
+    p.depart_time_s = entry == 0 ? team_depart_s[team] : 0.0;  // the team leader waits for its followers
+  } else {
+    p.depart_time_s = 0.0;  // a follower in the plan (only entry 0 leads)
+  }
+  const auto e = static_cast<std::size_t>(entry);
+  core::FormationLink link = plan_links[e];
+  if (link.leader >= 0) link.leader += p.team_first;
   p.id = i;
   p.leader = link.leader;
   p.slot_offset = link.leader < 0 ? Vec3{} : slot_offset_of_side[static_cast<int>(link.side)];
-  p.layer_offset_m = static_cast<double>(plan_layer[entry]) * layer_m;
-  p.relays = plan_first_follower[entry] >= 0 && plan_first_follower[entry] < size;
-  p.count = size;
-  p.team_first = first;
-  p.waypoints = waypoints.data() + team_waypoint_start[team];  // moving World keeps the vector's buffer
-  p.waypoint_count = team_waypoint_start[team + 1] - team_waypoint_start[team];
-  p.depart_time_s = link.leader < 0 ? team_depart_s[team] : 0.0;
+  p.layer_offset_m = static_cast<double>(plan_layer[e]) * layer_m;
+  p.relays = plan_first_follower[e] >= 0 && plan_first_follower[e] < p.count;
   if (has_individual[k]) {
     const auto it = std::lower_bound(individual.begin(), individual.end(), i,
                                      [](const IndividualGoal& g, std::int32_t id) { return g.uav < id; });

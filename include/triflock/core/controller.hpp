@@ -186,8 +186,7 @@ struct ControllerOutput {
   bool decided = false;       // a new lattice coordinate was chosen this tick
   bool dissolved = false;     // the formation has dissolved for this UAV
   bool goal_reached = false;  // this UAV's final goal (or held slot) is reached
-  std::int32_t leader = -1;   // the UAV followed now (-1: leads the team)
-  Vec3 slot_offset;           // m, the slot relative to `leader`
+  std::int32_t leader = -1;   // the UAV followed now (-1: leads the team); its slot: SlotOffsetNow
   bool repaired = false;      // re-attached or promoted this tick
 };
 

@@ -158,6 +158,10 @@ class Simulation {
   std::vector<std::uint8_t> following_;
   std::vector<std::uint8_t> flags_;          // kFlag* bits of the last controller output
   std::vector<std::int32_t> leader_;         // the last output's leader (-1: leads its team)
+  // the slot a follower holds relative to leader_: 0, 1 the plan's side offset
+  // (World::slot_offset_of_side), kSlotFromPlan after a repair (World::SlotOffset);
+  // found again only when the leader changes
+  std::vector<std::uint8_t> slot_side_;
   std::vector<std::uint8_t> failed_;         // 1 once failed (faults.uav_failures): lands and stays
   std::vector<std::int32_t> failing_now_;    // UAVs failing at this step (their outputs are replaced)
   std::vector<double> landing_z_;            // m, where a failed UAV comes to rest (worlds with failures)

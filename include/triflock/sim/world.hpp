@@ -121,7 +121,8 @@ struct World {
     PatchParams(i, params);
   }
   // Sets the fields that differ between UAVs (id, formation, layer, team,
-  // goals); *params must hold base_params or another UAV's parameters.
+  // goals); *params must hold base_params or another UAV's parameters of
+  // this world (a team's fields are kept from one member to the next).
   void PatchParams(std::int32_t i, core::ControllerParams* params) const;
   core::ControllerParams Params(std::int32_t i) const {
     core::ControllerParams p;
