@@ -58,6 +58,13 @@ constexpr std::uint8_t kFlagNarrow = 1;
 constexpr std::uint8_t kFlagGoal = 2;
 constexpr std::uint8_t kFlagDissolved = 4;
 constexpr std::uint8_t kFlagRepaired = 8;
+// outbox_ and mailbox_: no message (no kind of core::MessageKind is 0)
+constexpr auto kNoMessage = static_cast<core::MessageKind>(0);
+core::Message NoMessage() {
+  core::Message m;
+  m.kind = kNoMessage;
+  return m;
+}
 // slot_side_: the slot of a follower is neither side's offset of the plan
 constexpr std::uint8_t kSlotFromPlan = 2;
 // failed_: failed at an earlier step, or failing at this one
@@ -70,7 +77,7 @@ constexpr std::uint8_t kSeenTouching = 4;  // touching an obstacle
 constexpr std::uint8_t kSeenPassage = 8;   // has been in a narrow passage
 // UAVs within sensing range of a UAV kept by the pair sweep for the next
 // sensing step; with more, that step asks the grid
-constexpr int kCloseSlots = 3;
+constexpr int kCloseSlots = 2;
 
 // The next of a UAV's close slots, counted up to kCloseSlots + 1 (= more than
 // fit) by whichever thread finds a pair.
@@ -178,10 +185,8 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   }
 
   const auto latency = static_cast<std::size_t>(world.latency_steps);
-  sending_.assign(n, 0);
-  outbox_.resize(n);
-  mailbox_.resize(latency * n);
-  mail_full_.assign(latency * n, 0);
+  outbox_.assign(n, NoMessage());
+  mailbox_.assign(latency * n, NoMessage());
 
   // UAV grid: at most max(kMinUavCells, count) cells, planned every step over
   // the swarm's bounding box (PlanUavGrid)
@@ -194,7 +199,7 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   close_ids_.assign(n * kCloseSlots, 0);
 
   path_length_.assign(n, 0.0);
-  wait_time_.assign(n, 0.0);
+  wait_steps_.assign(n, 0);
   watch_.assign(n, Watch{});
   formation_block_sq_.assign((n + kObserveBlock - 1) / kObserveBlock, 0.0);
   controller_->Init(world_);
@@ -466,7 +471,6 @@ void Simulation::SenseThinkIntegrate() {
   const auto n = static_cast<std::size_t>(world_.count);
   const auto slot = static_cast<std::size_t>(step_ % world_.latency_steps);
   core::Message* mail = mailbox_.data() + slot * n;
-  std::uint8_t* full = mail_full_.data() + slot * n;
   pool_.ForThreads(world_.count, ThreadPool::kMinPerThread, [&](std::int64_t begin, std::int64_t end, int thread) {
     ThreadScratch& s = scratch_[static_cast<std::size_t>(thread)];
     core::ControllerInput* in = s.inputs.data();
@@ -488,8 +492,7 @@ void Simulation::SenseThinkIntegrate() {
         input.time_s = t;
         input.position = {x_[i], y_[i], z_[i]};
         near_uav_[i] = 0;  // found again by this step's metrics
-        if (full[i]) {
-          full[i] = 0;
+        if (mail[i].kind != kNoMessage) {  // emptied once the controller has read it
           input.inbox = mail + i;
           input.inbox_count = 1;
           ++s.delivered;
@@ -518,10 +521,12 @@ void Simulation::SenseThinkIntegrate() {
           const core::FormationLink link = world_.Link(static_cast<std::int32_t>(i));
           slot_side_[i] = link.leader == o.leader ? static_cast<std::uint8_t>(link.side) : kSlotFromPlan;
         }
-        sending_[i] = o.send ? 1 : 0;
+        if (in[i - b].inbox_count > 0) mail[i].kind = kNoMessage;
         if (o.send) {
           outbox_[i] = o.message;
           ++s.sent;
+        } else {
+          outbox_[i].kind = kNoMessage;
         }
       }
       // integrate into the next positions (this step's stay visible to the radio)
@@ -564,7 +569,6 @@ void Simulation::Radio() {
   const auto n = static_cast<std::size_t>(world_.count);
   const auto slot = static_cast<std::size_t>(step_ % world_.latency_steps);
   core::Message* mail = mailbox_.data() + slot * n;
-  std::uint8_t* full = mail_full_.data() + slot * n;
   const CommsDef& comms = world_.def.comms;
   const double range2 = comms.range * comms.range;
   const std::int32_t* leaders = leader_.data();
@@ -576,7 +580,7 @@ void Simulation::Radio() {
       const std::int32_t leader = leaders[f];
       if (leader < 0 || failed_[f]) continue;
       const auto l = static_cast<std::size_t>(leader);
-      if (!sending_[l]) continue;
+      if (outbox_[l].kind == kNoMessage) continue;
       const double ex = x_[f] - x_[l];
       const double ey = y_[f] - y_[l];
       const double ez = z_[f] - z_[l];
@@ -586,7 +590,6 @@ void Simulation::Radio() {
         continue;
       }
       mail[f] = outbox_[l];
-      full[f] = 1;
     }
     scratch_[static_cast<std::size_t>(thread)].seconds.radio += Seconds(t0, Clock::now());
   });
@@ -708,7 +711,6 @@ void Simulation::Observe() {
   const auto n = static_cast<std::size_t>(world_.count);
   const double t = time();  // after this step
   const auto now = static_cast<std::int32_t>(step_);
-  const double dt = world_.def.sim.dt;
   const double radius = world_.def.uav.radius;
   const double range = world_.def.sensors.range;
   const double box_range2 = range * range * (1.0 + 1e-9);  // SenseBox's test
@@ -807,7 +809,7 @@ void Simulation::Observe() {
           formation_sq += e2;
           s.formation_max2 = std::max(s.formation_max2, e2);  // sqrt at the end: the same maximum
           ++s.followers;
-          if (mode_[i] == Mode::kWait) wait_time_[i] += dt;
+          if (mode_[i] == Mode::kWait) ++wait_steps_[i];
         }
 
         const std::uint8_t flags = flags_[i];
@@ -948,6 +950,7 @@ void Simulation::Step() {
 }
 
 Metrics Simulation::metrics() const {
+  const double dt = world_.def.sim.dt;
   Metrics m;
   const auto n = static_cast<std::size_t>(world_.count);
   m.uav_count = world_.count;
@@ -975,13 +978,13 @@ Metrics Simulation::metrics() const {
   double wait_sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (world_.Link(static_cast<std::int32_t>(i)).leader < 0) continue;
-    wait_sum += wait_time_[i];
-    m.follower_wait_max_s = std::max(m.follower_wait_max_s, wait_time_[i]);
+    const double wait = static_cast<double>(wait_steps_[i]) * dt;
+    wait_sum += wait;
+    m.follower_wait_max_s = std::max(m.follower_wait_max_s, wait);
   }
   m.follower_wait_mean_s = follower_count_ > 0 ? wait_sum / static_cast<double>(follower_count_) : 0.0;
   // the first and last time any UAV was in a passage (the time() of those steps)
   m.passage_uavs = passage_uavs_;
-  const double dt = world_.def.sim.dt;
   const double first = static_cast<double>(narrow_first_) * dt;
   const double last = static_cast<double>(narrow_last_) * dt;
   if (m.passage_uavs >= 2 && last > first) m.passage_flow_uavs_per_s = m.passage_uavs / (last - first);

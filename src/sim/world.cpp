@@ -96,7 +96,8 @@ void FinishWorld(World& w) {
       w.plan_layer[k] = static_cast<float>(std::round(2.0 * w.plan_slots[k].y / row_pitch));
     }
   }
-  w.has_individual.assign(static_cast<std::size_t>(w.count), 0);
+  // (none when no UAV has one: a swarm of independent teams)
+  w.has_individual.assign(w.individual.empty() ? 0 : static_cast<std::size_t>(w.count), 0);
   for (const IndividualGoal& g : w.individual) w.has_individual[static_cast<std::size_t>(g.uav)] = 1;
 
   // failures, in time order (ties by UAV id)
@@ -123,7 +124,8 @@ void World::PatchParams(std::int32_t i, core::ControllerParams* params) const {
     p.waypoints = waypoints.data() + team_waypoint_start[team];  // moving World keeps the vector's buffer
     p.waypoint_count = team_waypoint_start[team + 1] - team_waypoint_start[team];
     entry = i - p.team_first;
-    p.depart_time_s = entry == 0 ? team_depart_s[team] : 0.0;  // the team leader waits for its followers
+    // the team leader waits for its followers (none of a group world's does)
+    p.depart_time_s = entry == 0 && !team_depart_s.empty() ? team_depart_s[team] : 0.0;
   } else {
     p.depart_time_s = 0.0;  // a follower in the plan (only entry 0 leads)
   }
@@ -135,7 +137,7 @@ void World::PatchParams(std::int32_t i, core::ControllerParams* params) const {
   p.slot_offset = link.leader < 0 ? Vec3{} : slot_offset_of_side[static_cast<int>(link.side)];
   p.layer_offset_m = static_cast<double>(plan_layer[e]) * layer_m;
   p.relays = plan_first_follower[e] >= 0 && plan_first_follower[e] < p.count;
-  if (has_individual[k]) {
+  if (!has_individual.empty() && has_individual[k]) {
     const auto it = std::lower_bound(individual.begin(), individual.end(), i,
                                      [](const IndividualGoal& g, std::int32_t id) { return g.uav < id; });
     p.has_individual_goal = true;
@@ -230,7 +232,7 @@ World BuildGroupWorld(const WorldDef& base, std::span<const GroupDef> groups) {
   w.team_start.resize(groups.size());
   w.team_waypoint_start.resize(groups.size() + 1);
   w.waypoints.resize(groups.size());
-  w.team_depart_s.assign(groups.size(), 0.0);
+  w.team_depart_s.clear();  // every team leaves at once
   std::size_t first = 0;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     std::fill_n(w.team_of.begin() + static_cast<std::ptrdiff_t>(first), groups[g].size, static_cast<std::int32_t>(g));

@@ -175,10 +175,9 @@ class Simulation {
   // for the next latency_steps steps (slot = delivery step mod latency_steps):
   // a UAV listens to one leader, which sends at most once a step, so it
   // receives at most one message a step
-  std::vector<std::uint8_t> sending_;
+  // (a message of kind 0 is none: nothing sent this step, nothing in the slot)
   std::vector<core::Message> outbox_;
   std::vector<core::Message> mailbox_;       // latency_steps x count
-  std::vector<std::uint8_t> mail_full_;      // latency_steps x count
 
   // UAV grid, rebuilt every step: dense over the swarm's bounding box, cells
   // sorted row-major
@@ -197,12 +196,12 @@ class Simulation {
   // box within range (kNear* bits, its own), another UAV within range (set by
   // whichever thread found the pair). Sensing skips what cannot be seen.
   std::vector<std::uint8_t> near_static_;
-  std::vector<std::uint8_t> near_uav_;       // UAVs within sensing range (counted by the sweep, to 4)
+  std::vector<std::uint8_t> near_uav_;       // UAVs within sensing range (counted by the sweep, to kCloseSlots + 1 = more than are kept)
   std::vector<std::int32_t> close_ids_;      // kCloseSlots per UAV: the first of them
 
   // metrics accumulators
   std::vector<double> path_length_;
-  std::vector<double> wait_time_;
+  std::vector<std::int32_t> wait_steps_;     // steps waited in formation (a step count: exact)
   std::vector<std::uint64_t> touching_pairs_;  // sorted i * count + j, i < j
   std::vector<std::uint64_t> touching_now_;    // this step's pairs (reused storage)
   // narrow passages: the first and last step any UAV was in one (-1: none

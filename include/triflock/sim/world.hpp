@@ -57,7 +57,7 @@ struct World {
   std::vector<std::int32_t> team_leader;        // per team: its first UAV
   std::vector<std::int32_t> team_waypoint_start;
   std::vector<Vec3> waypoints;
-  std::vector<double> team_depart_s;            // s, the team leader hovers until then
+  std::vector<double> team_depart_s;            // s, per team: its leader hovers until then (empty: 0)
 
   // controller parameters: one shared template, completed per UAV by FillParams
   // (a million UAVs need not hold a million copies of the same numbers)
@@ -65,7 +65,7 @@ struct World {
   Vec3 slot_offset_of_side[2];                  // m, a follower's slot relative to its leader
   double layer_m = 0.0;                         // m, one altitude layer of a narrow passage
   std::vector<IndividualGoal> individual;       // sorted by UAV
-  std::vector<std::uint8_t> has_individual;     // per UAV
+  std::vector<std::uint8_t> has_individual;     // per UAV (empty: none has an individual goal)
 
   // derived constants
   double tan_half = 0.0;                        // tan(fov / 2)
