@@ -58,13 +58,6 @@ constexpr std::uint8_t kFlagNarrow = 1;
 constexpr std::uint8_t kFlagGoal = 2;
 constexpr std::uint8_t kFlagDissolved = 4;
 constexpr std::uint8_t kFlagRepaired = 8;
-// outbox_ and mailbox_: no message (no kind of core::MessageKind is 0)
-constexpr auto kNoMessage = static_cast<core::MessageKind>(0);
-core::Message NoMessage() {
-  core::Message m;
-  m.kind = kNoMessage;
-  return m;
-}
 // slot_side_: the slot of a follower is neither side's offset of the plan
 constexpr std::uint8_t kSlotFromPlan = 2;
 // failed_: failed at an earlier step, or failing at this one
@@ -185,8 +178,10 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   }
 
   const auto latency = static_cast<std::size_t>(world.latency_steps);
-  outbox_.assign(n, NoMessage());
-  mailbox_.assign(latency * n, NoMessage());
+  sending_.assign(n, 0);
+  outbox_.resize(n);
+  mailbox_.resize(latency * n);
+  mail_full_.assign(latency * n, 0);
 
   // UAV grid: at most max(kMinUavCells, count) cells, planned every step over
   // the swarm's bounding box (PlanUavGrid)
@@ -471,6 +466,7 @@ void Simulation::SenseThinkIntegrate() {
   const auto n = static_cast<std::size_t>(world_.count);
   const auto slot = static_cast<std::size_t>(step_ % world_.latency_steps);
   core::Message* mail = mailbox_.data() + slot * n;
+  std::uint8_t* full = mail_full_.data() + slot * n;
   pool_.ForThreads(world_.count, ThreadPool::kMinPerThread, [&](std::int64_t begin, std::int64_t end, int thread) {
     ThreadScratch& s = scratch_[static_cast<std::size_t>(thread)];
     core::ControllerInput* in = s.inputs.data();
@@ -492,7 +488,8 @@ void Simulation::SenseThinkIntegrate() {
         input.time_s = t;
         input.position = {x_[i], y_[i], z_[i]};
         near_uav_[i] = 0;  // found again by this step's metrics
-        if (mail[i].kind != kNoMessage) {  // emptied once the controller has read it
+        if (full[i]) {
+          full[i] = 0;
           input.inbox = mail + i;
           input.inbox_count = 1;
           ++s.delivered;
@@ -521,12 +518,10 @@ void Simulation::SenseThinkIntegrate() {
           const core::FormationLink link = world_.Link(static_cast<std::int32_t>(i));
           slot_side_[i] = link.leader == o.leader ? static_cast<std::uint8_t>(link.side) : kSlotFromPlan;
         }
-        if (in[i - b].inbox_count > 0) mail[i].kind = kNoMessage;
+        sending_[i] = o.send ? 1 : 0;
         if (o.send) {
           outbox_[i] = o.message;
           ++s.sent;
-        } else {
-          outbox_[i].kind = kNoMessage;
         }
       }
       // integrate into the next positions (this step's stay visible to the radio)
@@ -569,6 +564,7 @@ void Simulation::Radio() {
   const auto n = static_cast<std::size_t>(world_.count);
   const auto slot = static_cast<std::size_t>(step_ % world_.latency_steps);
   core::Message* mail = mailbox_.data() + slot * n;
+  std::uint8_t* full = mail_full_.data() + slot * n;
   const CommsDef& comms = world_.def.comms;
   const double range2 = comms.range * comms.range;
   const std::int32_t* leaders = leader_.data();
@@ -580,7 +576,7 @@ void Simulation::Radio() {
       const std::int32_t leader = leaders[f];
       if (leader < 0 || failed_[f]) continue;
       const auto l = static_cast<std::size_t>(leader);
-      if (outbox_[l].kind == kNoMessage) continue;
+      if (!sending_[l]) continue;
       const double ex = x_[f] - x_[l];
       const double ey = y_[f] - y_[l];
       const double ez = z_[f] - z_[l];
@@ -590,6 +586,7 @@ void Simulation::Radio() {
         continue;
       }
       mail[f] = outbox_[l];
+      full[f] = 1;
     }
     scratch_[static_cast<std::size_t>(thread)].seconds.radio += Seconds(t0, Clock::now());
   });

@@ -175,9 +175,12 @@ class Simulation {
   // for the next latency_steps steps (slot = delivery step mod latency_steps):
   // a UAV listens to one leader, which sends at most once a step, so it
   // receives at most one message a step
-  // (a message of kind 0 is none: nothing sent this step, nothing in the slot)
+  // (byte flags say which hold a message: the think and radio passes stream
+  // them, not the 24-byte messages)
+  std::vector<std::uint8_t> sending_;
   std::vector<core::Message> outbox_;
   std::vector<core::Message> mailbox_;       // latency_steps x count
+  std::vector<std::uint8_t> mail_full_;      // latency_steps x count
 
   // UAV grid, rebuilt every step: dense over the swarm's bounding box, cells
   // sorted row-major
