@@ -48,9 +48,11 @@ constexpr std::size_t kBlock = 256;
 // UAVs whose formation errors are summed together: fixed blocks make the sum
 // the same for any number of threads (one block below this many UAVs)
 constexpr std::size_t kObserveBlock = 512;
-// the UAV grid has at most max(this, count) cells, over a box around the
-// swarm recomputed every kBoxRefresh steps
+// the UAV grid has at most max(kMinUavCells, kUavCellsPerUav * count) cells
+// (two a UAV: about half the candidate pairs of one a UAV, for few empty
+// cells), over a box around the swarm recomputed every kBoxRefresh steps
 constexpr std::int64_t kMinUavCells = 1024;
+constexpr std::int64_t kUavCellsPerUav = 2;
 constexpr std::int64_t kBoxRefresh = 16;
 
 // flags_: what the last controller output said
@@ -70,7 +72,7 @@ constexpr std::uint8_t kSeenTouching = 4;  // touching an obstacle
 constexpr std::uint8_t kSeenPassage = 8;   // has been in a narrow passage
 // UAVs within sensing range of a UAV kept by the pair sweep for the next
 // sensing step; with more, that step asks the grid
-constexpr int kCloseSlots = 2;
+constexpr int kCloseSlots = 1;
 
 // The next of a UAV's close slots, counted up to kCloseSlots + 1 (= more than
 // fit) by whichever thread finds a pair.
@@ -183,9 +185,9 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   mailbox_.resize(latency * n);
   mail_full_.assign(latency * n, 0);
 
-  // UAV grid: at most max(kMinUavCells, count) cells, planned every step over
+  // UAV grid: at most max(kMinUavCells, kUavCellsPerUav * count) cells, planned every step over
   // the swarm's bounding box (PlanUavGrid)
-  grid_budget_ = std::max(kMinUavCells, static_cast<std::int64_t>(n));
+  grid_budget_ = std::max(kMinUavCells, kUavCellsPerUav * static_cast<std::int64_t>(n));
   grid_start_.assign(static_cast<std::size_t>(grid_budget_) + 1, 0);
   grid_ids_.resize(n);
   grid_cell_.resize(n);
