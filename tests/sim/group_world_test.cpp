@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include <random>
 
+#include "../core/alloc_counter.hpp"
 #include "triflock/io/bench.hpp"
 #include "triflock/sim/geometry.hpp"
 #include "triflock/sim/simulation.hpp"
@@ -98,6 +100,29 @@ TEST(GroupWorld, AFailedTeamLeaderIsReplacedFromItsOwnTeam) {
   EXPECT_EQ(m.repairs, 2);
   EXPECT_TRUE(m.success);  // every surviving UAV at its goal
   EXPECT_LE(std::hypot(sim.x()[4] - 8.0, sim.y()[4] - 4.0), 0.11);
+}
+
+TEST(GroupWorld, AUavCostsAtMostAbout420BytesOfHeap) {
+  // what lets a million UAVs fly in 400 MiB: world, simulator and controllers
+  // together ask the heap for about 419 bytes a UAV (an upper bound of what
+  // stays, as reserved pages are touched only when used: the bench world at
+  // N = 10^6 peaks at about 396 MiB). A new 8-byte array per UAV in any of
+  // them fails this.
+  io::BenchOptions o;
+  o.uavs = 100000;     // large enough for the fixed costs (index cells, scratch) to be small
+  o.obstacles = 1000;  // the pillars per UAV of the 10^6-UAV memory figure
+  const io::BenchWorldDef def = io::MakeBenchWorld(o);
+  std::int64_t bytes = 0;
+  {
+    triflock::testing::AllocationCounter counter;
+    const World world = BuildGroupWorld(def.base, def.groups);
+    const Simulation sim(world, 1);
+    bytes = counter.bytes();
+  }
+  const double per_uav = static_cast<double>(bytes) / static_cast<double>(o.uavs);
+  EXPECT_LE(per_uav, 425.0);
+  EXPECT_GE(per_uav, 300.0);  // the count sees the big arrays at all
+  RecordProperty("heap_bytes_per_uav", std::to_string(per_uav));
 }
 
 // Everything a step produces, bit for bit.
