@@ -333,7 +333,10 @@ void Simulation::BuildUavGrid() {
   auto cell_of = [&](std::size_t i) {
     const auto cx = static_cast<std::uint32_t>(GridIndex(x_[i], grid_origin_.x, grid_inv_cell_[0], grid_dims_[0]));
     const auto cy = static_cast<std::uint32_t>(GridIndex(y_[i], grid_origin_.y, grid_inv_cell_[1], grid_dims_[1]));
-    const auto cz = static_cast<std::uint32_t>(GridIndex(z_[i], grid_origin_.z, grid_inv_cell_[2], grid_dims_[2]));
+    // a flat swarm's height is one cell: no z index to compute
+    const auto cz = grid_dims_[2] > 1
+                        ? static_cast<std::uint32_t>(GridIndex(z_[i], grid_origin_.z, grid_inv_cell_[2], grid_dims_[2]))
+                        : 0u;
     return (cz * dy + cy) * dx + cx;
   };
   std::uint32_t* cell = grid_cell_.data();  // each UAV's cell, for the scatter

@@ -137,7 +137,8 @@ void World::PatchParams(std::int32_t i, core::ControllerParams* params) const {
   p.slot_offset = link.leader < 0 ? Vec3{} : slot_offset_of_side[static_cast<int>(link.side)];
   p.layer_offset_m = static_cast<double>(plan_layer[e]) * layer_m;
   p.relays = plan_first_follower[e] >= 0 && plan_first_follower[e] < p.count;
-  if (!has_individual.empty() && has_individual[k]) {
+  if (has_individual.empty()) return;  // no UAV has its own goal: *params holds base_params' (none)
+  if (has_individual[k]) {
     const auto it = std::lower_bound(individual.begin(), individual.end(), i,
                                      [](const IndividualGoal& g, std::int32_t id) { return g.uav < id; });
     p.has_individual_goal = true;

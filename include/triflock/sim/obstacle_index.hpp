@@ -41,7 +41,9 @@ class ObstacleIndex {
     return static_cast<std::int32_t>(f);
   }
   std::int64_t CellOf(Vec3 p) const {
-    return (std::int64_t{Index(p.z, 2)} * dims_[1] + Index(p.y, 1)) * dims_[0] + Index(p.x, 0);
+    // a flat arena's height is one cell: no z index to compute
+    const std::int64_t z = dims_[2] > 1 ? Index(p.z, 2) : 0;
+    return (z * dims_[1] + Index(p.y, 1)) * dims_[0] + Index(p.x, 0);
   }
 
   std::vector<Box> boxes_;
