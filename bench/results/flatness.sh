@@ -2,9 +2,13 @@
 # Flatness of the cost per UAV-step, measured in interleaved rounds so that
 # every configuration of a round sees the same state of this shared machine:
 # N = 10^4, 10^5, 10^6 (M = N/10, the same forest around every UAV) and
-# M = 10^3, 10^4, 10^5 at N = 10^5 with 1.76 m pillars. One thread, the first
-# 200 steps (100 for N = 10^6). Writes raw/flatness.jsonl and prints, per
-# round, each configuration's ns per UAV-step and the round's max/min ratio.
+# M = 10^3, 10^4, 10^5 at N = 10^4 with 1.76 m pillars: 10^3 of them at 5%
+# cover the 10^4 UAVs' square, 10^4 and 10^5 an arena 10 and 100 times its
+# area around it, so every UAV flies through the same forest and only the
+# number of obstacles changes. One thread, the first 200 steps (100 for
+# N = 10^6, 400 for the M sweep's 10^4 UAVs). Writes raw/flatness.jsonl and
+# prints, per round, each configuration's ns per UAV-step and the round's
+# max/min ratio.
 #   BUILD=build bench/results/flatness.sh [ROUNDS]     (about 3 minutes a round)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -17,9 +21,9 @@ configs=(
   "N|n1e4|--uavs 10000 --obstacles 1000 --steps 200"
   "N|n1e5|--uavs 100000 --obstacles 10000 --steps 200"
   "N|n1e6|--uavs 1000000 --obstacles 100000 --steps 100"
-  "M|m1e3|--uavs 100000 --obstacles 1000 --pillar-size 1.76 --steps 200"
-  "M|m1e4|--uavs 100000 --obstacles 10000 --pillar-size 1.76 --steps 200"
-  "M|m1e5|--uavs 100000 --obstacles 100000 --pillar-size 1.76 --steps 200"
+  "M|m1e3|--uavs 10000 --obstacles 1000 --pillar-size 1.76 --steps 400"
+  "M|m1e4|--uavs 10000 --obstacles 10000 --pillar-size 1.76 --steps 400"
+  "M|m1e5|--uavs 10000 --obstacles 100000 --pillar-size 1.76 --steps 400"
 )
 for r in $(seq "$rounds"); do
   for c in "${configs[@]}"; do
