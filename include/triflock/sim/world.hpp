@@ -20,10 +20,10 @@ namespace triflock::sim {
 // Move-only: the parameters handed to the controllers point into `waypoints`,
 // `plan_links` and `plan_slots`.
 //
-// Memory is what a UAV needs alone (its team, whether it has its own goal):
-// what every team shares (the formation plan) and what each team has (its
-// start, goal, first UAV) is kept once, so a million UAVs in small teams
-// cost some 26 bytes each here.
+// Per UAV it keeps only what is that UAV's alone (its team, whether it has
+// its own goal); what every team shares (the formation plan) and what each
+// team has (its start, goal, first UAV) is kept once, so a million UAVs in
+// small teams cost some 26 bytes each here.
 struct World {
   World() = default;
   World(World&&) = default;
