@@ -754,9 +754,9 @@ void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState*
   state->leader = params.leader;
 }
 
-Vec3 SlotOffsetNow(const ControllerParams& params, const ControllerState& state) {
-  if (state.leader == params.leader || state.leader < 0 || !params.team_slots) return params.slot_offset;
-  return params.team_slots[params.id - params.team_first] - params.team_slots[state.leader - params.team_first];
+Vec3 SlotOffsetTo(const ControllerParams& params, std::int32_t leader) {
+  if (leader == params.leader || leader < 0 || !params.team_slots) return params.slot_offset;
+  return params.team_slots[params.id - params.team_first] - params.team_slots[leader - params.team_first];
 }
 
 namespace {

@@ -102,7 +102,7 @@ TEST(GroupWorld, AFailedTeamLeaderIsReplacedFromItsOwnTeam) {
   EXPECT_LE(std::hypot(sim.x()[4] - 8.0, sim.y()[4] - 4.0), 0.11);
 }
 
-TEST(GroupWorld, AUavCostsAtMostAbout420BytesOfHeap) {
+TEST(GroupWorld, AUavAsksTheHeapForAtMost425Bytes) {
   // what lets a million UAVs fly in 400 MiB: world, simulator and controllers
   // together ask the heap for about 419 bytes a UAV (an upper bound of what
   // stays, as reserved pages are touched only when used: the bench world at

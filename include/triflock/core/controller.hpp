@@ -163,10 +163,15 @@ struct ControllerState {
 };
 static_assert(sizeof(ControllerState) <= 224, "controller memory per UAV");
 
-// m, the slot of a follower relative to the leader it follows now: the
-// plan's (params.slot_offset) while that is its planned leader, else (after a
-// repair) the difference of the two UAVs' slots in the team plan.
-Vec3 SlotOffsetNow(const ControllerParams& params, const ControllerState& state);
+// m, the slot of follower params.id relative to `leader`, the UAV it follows:
+// the plan's (params.slot_offset) when that is its planned leader, else
+// (after a repair) the difference of the two UAVs' slots in the team plan.
+// The simulator measures formation error from the same slot.
+Vec3 SlotOffsetTo(const ControllerParams& params, std::int32_t leader);
+// The slot relative to the leader the controller follows now.
+inline Vec3 SlotOffsetNow(const ControllerParams& params, const ControllerState& state) {
+  return SlotOffsetTo(params, state.leader);
+}
 
 struct ControllerInput {
   double time_s = 0.0;

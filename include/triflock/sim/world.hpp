@@ -81,18 +81,19 @@ struct World {
     const auto t = static_cast<std::size_t>(team);
     return (t + 1 < team_leader.size() ? team_leader[t + 1] : count) - team_leader[t];
   }
+  // the id of UAV i's team's first UAV (entry 0 of the plan)
+  std::int32_t TeamFirst(std::int32_t i) const {
+    return team_leader[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])];
+  }
   // UAV i's link of the plan, with its leader's id (-1: it leads its team)
   core::FormationLink Link(std::int32_t i) const {
-    const std::int32_t first = team_leader[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])];
+    const std::int32_t first = TeamFirst(i);
     core::FormationLink link = plan_links[static_cast<std::size_t>(i - first)];
     if (link.leader >= 0) link.leader += first;
     return link;
   }
   // m, UAV i's slot relative to its team's leader
-  Vec3 Slot(std::int32_t i) const {
-    const std::int32_t first = team_leader[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])];
-    return plan_slots[static_cast<std::size_t>(i - first)];
-  }
+  Vec3 Slot(std::int32_t i) const { return plan_slots[static_cast<std::size_t>(i - TeamFirst(i))]; }
   // m, where UAV i starts
   Vec3 Start(std::int32_t i) const {
     if (!starts.empty()) return starts[static_cast<std::size_t>(i)];
@@ -100,21 +101,13 @@ struct World {
   }
   // UAV i leads followers of its own in the plan
   bool Relays(std::int32_t i) const {
-    const auto team = team_of[static_cast<std::size_t>(i)];
-    const std::int32_t first = team_leader[static_cast<std::size_t>(team)];
-    const std::int32_t f = plan_first_follower[static_cast<std::size_t>(i - first)];
-    return f >= 0 && f < TeamSize(team);
+    const std::int32_t f = plan_first_follower[static_cast<std::size_t>(i - TeamFirst(i))];
+    return f >= 0 && f < TeamSize(team_of[static_cast<std::size_t>(i)]);
   }
   // m, the slot of follower i relative to `leader`, the UAV it follows now:
-  // the plan's offset for its planned leader, else (after a repair) the
-  // difference of the two UAVs' slots in the team plan. The controllers fly
-  // to this slot, and the formation error is measured from it.
-  Vec3 SlotOffset(std::int32_t i, std::int32_t leader) const {
-    const std::int32_t first = team_leader[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])];
-    const core::FormationLink link = plan_links[static_cast<std::size_t>(i - first)];
-    if (link.leader >= 0 && link.leader + first == leader) return slot_offset_of_side[static_cast<int>(link.side)];
-    return plan_slots[static_cast<std::size_t>(i - first)] - plan_slots[static_cast<std::size_t>(leader - first)];
-  }
+  // the controller's own rule (core::SlotOffsetTo) on UAV i's parameters, so
+  // the formation error is measured from the slot the controller flies to
+  Vec3 SlotOffset(std::int32_t i, std::int32_t leader) const { return core::SlotOffsetTo(Params(i), leader); }
   // The controller parameters of UAV i (the same values for the whole flight).
   void FillParams(std::int32_t i, core::ControllerParams* params) const {
     *params = base_params;
