@@ -13,3 +13,8 @@ gtest_discover_tests(triflock_tests DISCOVERY_TIMEOUT 60)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/browser/CMakeLists.txt)
   add_subdirectory(browser)
 endif()
+
+# the golden determinism check: every shipped scenario and test flight at 1, 2 and 3 threads
+# against the checked-in hashes (tools/golden.sh --refresh after an intended change of behaviour)
+add_test(NAME golden_hashes COMMAND ${PROJECT_SOURCE_DIR}/tools/golden.sh $<TARGET_FILE:triflock>)
+set_tests_properties(golden_hashes PROPERTIES TIMEOUT 600)
