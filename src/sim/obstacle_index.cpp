@@ -19,17 +19,17 @@ ObstacleIndex::ObstacleIndex(std::vector<Box> boxes, const ArenaDef& arena, doub
   // cells about the sensing reach, coarser when the arena would need too many;
   // an axis shorter than two cells (the height of a wide, flat arena) is not
   // divided, so the budget goes to the axes that are
-  cell_ = std::max(reach, 1e-3);
-  auto cells_along = [&](int a) { return size[a] < 2.0 * cell_ ? 1.0 : std::max(1.0, std::ceil(size[a] / cell_)); };
+  double cell = std::max(reach, 1e-3);
+  auto cells_along = [&](int a) { return size[a] < 2.0 * cell ? 1.0 : std::max(1.0, std::ceil(size[a] / cell)); };
   for (;;) {
     // counted in double first: a huge arena must not overflow the integers
     double total = 1.0;
     for (int a = 0; a < 3; ++a) total *= cells_along(a);
     if (total <= static_cast<double>(budget)) break;
-    cell_ *= 1.25;
+    cell *= 1.25;
   }
   for (int a = 0; a < 3; ++a) dims_[a] = static_cast<std::int32_t>(cells_along(a));
-  inv_cell_ = 1.0 / cell_;
+  inv_cell_ = 1.0 / cell;
   // boxes in the order of their cells (row-major, by the cell of the box's
   // centre): boxes near each other in space are near each other in memory,
   // as are the UAVs that fly past them (ids are this index's own)

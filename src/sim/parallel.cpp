@@ -1,4 +1,4 @@
-#include "triflock/sim/parallel.hpp"
+#include "parallel.hpp"
 
 #include <algorithm>
 

@@ -28,9 +28,7 @@ class ObstacleIndex {
   }
   // the boxes, in the index's own order (ids of Near)
   const std::vector<Box>& boxes() const { return boxes_; }
-  double cell_m() const { return cell_; }
   std::size_t cell_count() const { return start_.empty() ? 0 : start_.size() - 1; }
-  std::size_t entry_count() const { return ids_.size(); }
 
  private:
   // cell index along one axis, clamped into the grid (monotone in v)
@@ -48,7 +46,6 @@ class ObstacleIndex {
 
   std::vector<Box> boxes_;
   Vec3 origin_;
-  double cell_ = 1.0;
   double inv_cell_ = 1.0;
   std::int32_t dims_[3] = {1, 1, 1};
   std::vector<std::int32_t> start_;  // CSR offsets, one per cell plus one

@@ -1,7 +1,10 @@
-// The flocking algorithm as the simulator sees it: something that turns each
-// UAV's sensor readings and received messages into a commanded coordinate.
-// The simulator never looks inside; a second algorithm implements the same
-// interface. ARGoS-style: a controller sees only its sensors and actuators.
+// The flocking algorithm as the simulator sees it: the interface that
+// Simulation::Step calls once per block of UAVs to turn each UAV's sensor
+// readings and received messages into a commanded coordinate. The simulator
+// never looks inside. EpbhaSwarm (triflock::core's controller on every UAV) is
+// the one algorithm behind it (bench/decision_replay.cpp runs the same
+// controller through it to record its decisions). ARGoS-style: a controller
+// sees only its sensors and actuators.
 #pragma once
 
 #include <cstdint>

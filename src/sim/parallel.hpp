@@ -31,11 +31,6 @@ class ThreadPool {
         [](void* f, std::int64_t b, std::int64_t e, int t) { (*static_cast<std::remove_reference_t<Fn>*>(f))(b, e, t); },
         static_cast<void*>(&fn));
   }
-  // The same without the thread index, with the default threshold.
-  template <class Fn>
-  void For(std::int64_t n, Fn&& fn) {
-    ForThreads(n, kMinPerThread, [&fn](std::int64_t b, std::int64_t e, int) { fn(b, e); });
-  }
 
   // How many chunks a loop of n items is split into (1 = serial).
   int ChunksFor(std::int64_t n, std::int64_t min_per_thread) const {

@@ -1,0 +1,111 @@
+// The UAV proximity grid of Simulation::Step: rebuilt at every step's
+// positions, it answers the neighbour queries of sensing (ForNeighbours) and
+// finds every pair of UAVs within the separation distance (SweepPairs).
+// Results never depend on the grid: it only finds candidates.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "parallel.hpp"
+#include "sensing.hpp"
+#include "swarm_state.hpp"
+#include "triflock/sim/world.hpp"
+
+namespace triflock::sim {
+
+// cell index along one axis of a grid, clamped into it (monotone in v)
+inline std::int32_t GridIndex(double v, double origin, double inv_cell, std::int32_t dims) {
+  const double f = (v - origin) * inv_cell;
+  if (!(f >= 0.0)) return 0;
+  if (f >= static_cast<double>(dims - 1)) return dims - 1;
+  return static_cast<std::int32_t>(f);
+}
+
+class UavGrid {
+ public:
+  UavGrid(const World& world, int threads);
+
+  // Sorts the UAVs into cells at the positions state.x, y, z of step `step`,
+  // and copies those positions in cell order into state.next_x, y, z for the
+  // pair sweep (free until the next step integrates into them).
+  void Build(SwarmState& state, std::int64_t step);
+
+  // Every pair of UAVs within the separation distance, once, at the positions
+  // of the last Build: the closest distance and the touching pairs go to
+  // sweep(thread); who sees another UAV goes to hints.near_uav, close_ids.
+  // Needs the cell-order positions Build left in state.next_x, y, z.
+  void SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints& hints);
+
+  // Calls fn(j) for every UAV j != i whose centre is within `radius` of UAV i
+  // (at state.x, y, z: the positions of the last Build).
+  template <class Fn>
+  void ForNeighbours(const SwarmState& state, std::size_t i, double radius, Fn&& fn) const;
+
+  // what one thread's share of the pair sweep found
+  struct alignas(64) SweepThread {
+    std::vector<std::uint64_t> touching;  // pairs i * count + j (i < j) in contact
+    double min_sep2 = 0.0;                // m^2, over every candidate pair; meaningful only <= uav_cell_m^2
+    double seconds = 0.0;                 // since the start
+  };
+  const SweepThread& sweep(int thread) const { return sweep_[static_cast<std::size_t>(thread)]; }
+  int threads() const { return static_cast<int>(sweep_.size()); }
+  double build_seconds() const { return build_seconds_; }
+
+ private:
+  void Plan();
+
+  const World& world_;
+  // dense over the swarm's bounding box, cells sorted row-major
+  Vec3 origin_;
+  double inv_cell_[3] = {1.0, 1.0, 1.0};  // 0 for an axis that is not divided
+  std::int32_t dims_[3] = {1, 1, 1};
+  std::int64_t budget_ = 0;               // most cells
+  std::size_t cells_ = 0;                 // cells now
+  Vec3 swarm_lo_, swarm_hi_;              // m, bounding box of the positions
+  std::vector<std::int32_t> start_;       // budget + 1 (cells + 1 used)
+  std::vector<std::int32_t> ids_;         // UAV ids by cell
+  std::vector<std::uint32_t> cell_;       // the cell of each UAV (the build's scratch)
+  std::vector<SweepThread> sweep_;        // one per thread
+  double build_seconds_ = 0.0;
+};
+
+template <class Fn>
+void UavGrid::ForNeighbours(const SwarmState& state, std::size_t i, double radius, Fn&& fn) const {
+  // the cells that the query's box overlaps (padded against rounding), one run
+  // of cells per row
+  const double* x = state.x.data();
+  const double* y = state.y.data();
+  const double* z = state.z.data();
+  const double px = x[i];
+  const double py = y[i];
+  const double pz = z[i];
+  const double pad = radius * (1.0 + 1e-9) + 1e-9;
+  const std::int32_t x0 = GridIndex(px - pad, origin_.x, inv_cell_[0], dims_[0]);
+  const std::int32_t x1 = GridIndex(px + pad, origin_.x, inv_cell_[0], dims_[0]);
+  const std::int32_t y0 = GridIndex(py - pad, origin_.y, inv_cell_[1], dims_[1]);
+  const std::int32_t y1 = GridIndex(py + pad, origin_.y, inv_cell_[1], dims_[1]);
+  const std::int32_t z0 = GridIndex(pz - pad, origin_.z, inv_cell_[2], dims_[2]);
+  const std::int32_t z1 = GridIndex(pz + pad, origin_.z, inv_cell_[2], dims_[2]);
+  const double r2 = radius * radius;
+  const std::int32_t* ids = ids_.data();
+  for (std::int32_t cz = z0; cz <= z1; ++cz) {
+    for (std::int32_t cy = y0; cy <= y1; ++cy) {
+      const auto row = (static_cast<std::size_t>(cz) * static_cast<std::size_t>(dims_[1]) +
+                        static_cast<std::size_t>(cy)) * static_cast<std::size_t>(dims_[0]);
+      const std::int32_t s1 = start_[row + static_cast<std::size_t>(x1) + 1];
+      for (std::int32_t s = start_[row + static_cast<std::size_t>(x0)]; s < s1; ++s) {
+        const auto j = static_cast<std::size_t>(ids[s]);
+        if (j == i) continue;
+        const double ex = x[j] - px;
+        const double ey = y[j] - py;
+        const double ez = z[j] - pz;
+        const double d2 = ex * ex + ey * ey + ez * ez;
+        if (d2 <= r2) fn(j);
+      }
+    }
+  }
+}
+
+}  // namespace triflock::sim
