@@ -235,10 +235,8 @@ void Observer::Merge(const SwarmState& state, std::int64_t step, double min_sep2
   double formation_max = 0.0;
   std::int64_t followers = 0;
   for (const Thread& s : threads_) {
-    min_clearance_ = std::min(min_clearance_, s.min_clearance);
-    if (s.min_box_d2 < std::numeric_limits<double>::infinity()) {
-      min_clearance_ = std::min(min_clearance_, std::sqrt(s.min_box_d2));
-    }
+    // (no box near: sqrt(inf) = inf leaves the minimum as it is)
+    min_clearance_ = std::min({min_clearance_, s.min_clearance, std::sqrt(s.min_box_d2)});
     collisions_obstacle_ += s.collisions_obstacle;
     formation_max = std::max(formation_max, std::sqrt(s.formation_max2));
     followers += s.followers;
