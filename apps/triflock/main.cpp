@@ -21,7 +21,9 @@
 #include "triflock/io/bench.hpp"
 #include "triflock/io/plot.hpp"
 #include "triflock/io/run_output.hpp"
+#include "triflock/io/sweep.hpp"
 #include "triflock/scenario/scenario.hpp"
+#include "triflock/scenario/worlds.hpp"
 #include "triflock/sim/simulation.hpp"
 #include "triflock/sim/world.hpp"
 
@@ -160,6 +162,30 @@ int main(int argc, char** argv) {
   auto* plot_cmd = app.add_subcommand("plot", "draw PNG and SVG figures of a run folder with gnuplot");
   plot_cmd->add_option("run_dir", plot_dir, "a run folder written by triflock run")->required();
 
+  // docs/worlds.md
+  triflock::scenario::WorldsOptions worlds;
+  std::vector<std::string> worlds_kinds;
+  std::string worlds_dir;
+  auto* worlds_cmd = app.add_subcommand("worlds", "write random, reachable scenarios and their worlds.csv");
+  worlds_cmd->add_option("--count", worlds.count, "how many worlds")->required()->check(CLI::NonNegativeNumber);
+  worlds_cmd->add_option("--seed", worlds.seed, "batch seed (same arguments, same bytes)")->required();
+  worlds_cmd->add_option("--uavs", worlds.uavs, "swarm sizes to draw from (default 3,5,15,100,1000)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 100000));
+  worlds_cmd->add_option("--kinds", worlds_kinds, "kinds to draw from (default all)")->delimiter(',');
+  worlds_cmd->add_option("-o,--out", worlds_dir, "output folder")->required();
+
+  triflock::io::SweepOptions sweep;
+  std::string sweep_seeds, sweep_keep = "failed", sweep_dir;
+  auto* sweep_cmd = app.add_subcommand("sweep", "fly scenarios x seeds; write sweep.csv and summary.json");
+  sweep_cmd->add_option("paths", sweep.paths, "scenario files or folders of *.yaml")->required();
+  sweep_cmd->add_option("--seeds", sweep_seeds, "seeds A..B (default: each scenario's own)");
+  sweep_cmd->add_option("--set", sweep.sets, "override a value in every run: key.path=value (repeatable)");
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "runs at once (0 = all cores)")->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_option("--keep", sweep_keep, "run folders kept: none, failed (default) or all")
+      ->check(CLI::IsMember({"none", "failed", "all"}));
+  sweep_cmd->add_option("-o,--out", sweep_dir, "output folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -177,6 +203,27 @@ int main(int argc, char** argv) {
       std::printf("%s: valid (%d UAVs, %zu obstacle boxes)\n", validate_path.c_str(), def.swarm.count,
                   def.obstacles.size());
       return kExitAccomplished;
+    }
+    if (*worlds_cmd) {
+      if (!worlds_kinds.empty()) {
+        worlds.kinds.clear();
+        for (const auto& k : worlds_kinds) worlds.kinds.push_back(triflock::scenario::ParseWorldKind(k));
+      }
+      const bool tty = isatty(STDERR_FILENO) != 0;
+      triflock::scenario::WriteWorlds(worlds, worlds_dir, [&](const auto& w, int i) {
+        if (tty) std::fprintf(stderr, "\r%d / %d worlds: %s   ", i + 1, worlds.count, w.name.c_str());
+      });
+      if (tty) std::fprintf(stderr, "\n");
+      std::printf("%s: %d worlds and worlds.csv\n", worlds_dir.c_str(), worlds.count);
+      return kExitAccomplished;
+    }
+    if (*sweep_cmd) {
+      if (!sweep_seeds.empty()) sweep.seeds = triflock::io::ParseSeedRange(sweep_seeds);
+      sweep.keep = triflock::io::ParseSweepKeep(sweep_keep);
+      sweep.out = sweep_dir;
+      sweep.binary = fs::read_symlink("/proc/self/exe");
+      sweep.progress = isatty(STDERR_FILENO) != 0;
+      return triflock::io::RunSweep(sweep);
     }
     if (*bench_cmd) return triflock::io::RunBench(bench, std::cout);
     if (*plot_cmd) {

@@ -1,0 +1,73 @@
+// `triflock sweep`: many flights, one table (docs/worlds.md, "Sweeps").
+// Every scenario x seed is flown by a child process of the triflock binary
+// (`triflock run ... -q --threads 1`) into DIR/runs/<scenario>-s<seed>/, so a
+// crash is one failed row; J such children run at once. DIR/sweep.csv gets a
+// row a run in a fixed order (scenarios as given, a folder's *.yaml by name,
+// then seeds ascending), DIR/summary.json the totals.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace triflock::io {
+
+enum class SweepKeep { kNone, kFailed, kAll };
+
+struct SweepOptions {
+  std::vector<std::string> paths;                                // scenario files or folders of *.yaml
+  std::optional<std::pair<std::uint64_t, std::uint64_t>> seeds;  // A..B inclusive; none: each scenario's own seed
+  std::vector<std::string> sets;                                 // --set overrides, passed to every run
+  int jobs = 0;                                                  // 0 = every hardware thread
+  SweepKeep keep = SweepKeep::kFailed;
+  std::filesystem::path out;
+  std::filesystem::path binary;  // the triflock executable that flies each run
+  bool progress = false;         // a progress bar on stderr
+};
+
+// One run's row of sweep.csv.
+struct SweepRow {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  int uavs_declared = 0;  // swarm.count as loaded (for grouping when a run wrote no metrics)
+  int exit = -1;          // the child's exit status; 128 + signal when killed
+  bool success = false;
+  std::optional<int> uav_count, goals_reached;
+  std::optional<std::int64_t> uav_obstacle, uav_uav, messages_sent;
+  std::optional<double> time_to_goal_s, completion_time_s, leader_path_m, optimum_m;
+  double wall_time_s = 0;
+  std::optional<double> PathRatio() const;
+};
+
+inline constexpr std::string_view kSweepCsvHeader =
+    "scenario,seed,exit,success,uav_count,goals_reached,uav_obstacle,uav_uav,time_to_goal_s,completion_time_s,"
+    "leader_path_m,optimum_m,path_ratio,messages_sent,wall_time_s";
+
+// "A..B" or "A"; throws std::invalid_argument.
+std::pair<std::uint64_t, std::uint64_t> ParseSeedRange(std::string_view text);
+// "none", "failed", "all"; throws std::invalid_argument.
+SweepKeep ParseSweepKeep(std::string_view text);
+
+// UAV 0's path length in a trajectory.csv (t,id,x,y,z,...) over the rows with
+// t <= until_s; nullopt when the file cannot be read.
+std::optional<double> LeaderPathLength(const std::filesystem::path& trajectory_csv, double until_s);
+
+// worlds.csv in `folder` as name -> optimum_m (empty when there is none).
+std::map<std::string, double> ReadWorldsCsv(const std::filesystem::path& folder);
+
+std::string SweepCsv(const std::vector<SweepRow>& rows);
+nlohmann::ordered_json SweepSummary(const std::vector<SweepRow>& rows);
+
+// Runs the sweep; returns the exit status: 0 every run succeeded, 1 some did
+// not, 130 interrupted. Bad input (no scenarios, an invalid scenario) throws
+// std::invalid_argument or scenario::ScenarioError before anything is flown.
+int RunSweep(const SweepOptions& options);
+
+}  // namespace triflock::io
