@@ -336,8 +336,11 @@ Draft DrawWorld(const std::string& name, int n, WorldKind kind, std::uint64_t dr
   Draft d;
   d.depth = depth;
   std::string& h = d.head;
+  std::string list;
+  for (WorldKind k : sections) list += fmt::format("{}{}", list.empty() ? "" : ", ", WorldKindName(k));
   h += fmt::format("# Made by `triflock worlds` (docs/worlds.md): {}, {} UAVs; batch seed {}, world {}, draw {}.\n",
                    WorldKindName(kind), n, batch_seed, index, draw);
+  h += fmt::format("# Sections along x: {}.\n", list);
   h += "format: triflock/1\n";
   h += fmt::format("name: {}\n", name);
   h += fmt::format("seed: {}\n", draw_seed % 1000000);
