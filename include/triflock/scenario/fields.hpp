@@ -7,7 +7,7 @@
 // care about are ignored. Checks that span several keys (arena min < max,
 // spacing > sensors.range, the formation tree, starts and goals in free space,
 // failing UAVs in the swarm)
-// live in the loader, src/scenario/load.cpp.
+// live in the loader: src/scenario/load.cpp, formation.cpp and placement.cpp.
 #pragma once
 
 #include <cstdint>
