@@ -234,6 +234,15 @@ class Parser {
     }
   }
 
+  template <class Tag>
+  void CheckLength(const Path&, const YAML::Node&, const Tag&) {}
+  void CheckLength(const Path& path, const YAML::Node& node, const fields::MaxEntries& tag) {
+    if (node.size() > tag.max) {
+      doc_.FailNode(path, node, fmt::format("lists {} entries; at most {} are allowed ({})", node.size(), tag.max,
+                                            tag.why));
+    }
+  }
+
   template <class T, class... Tags>
   void Check(const Path& path, const YAML::Node& node, [[maybe_unused]] T value, const Tags&... tags) {
     (CheckOne(path, node, value, tags), ...);
@@ -245,11 +254,12 @@ class Parser {
   }
 
   template <class T, class... Tags>
-  void List(const Path& path, const YAML::Node& node, std::vector<T>& out, const Tags&...) {
+  void List(const Path& path, const YAML::Node& node, std::vector<T>& out, const Tags&... tags) {
     if (!node.IsSequence()) doc_.FailNode(path, node, fmt::format("expected a list, got {}", Kind(node)));
     if constexpr (kHas<fields::NonEmpty, Tags...>) {
       if (node.size() == 0) doc_.FailNode(path, node, "must list at least one entry");
     }
+    (CheckLength(path, node, tags), ...);
     out.clear();
     out.reserve(node.size());
     std::size_t index = 0;

@@ -64,6 +64,28 @@ TEST(ScenarioLoad, MinimalScenarioTakesEveryDefault) {
   EXPECT_TRUE(world.faults.uav_failures.empty());
 }
 
+// A message relays the team's waypoint index in 16 bits (include/triflock/core/message.hpp):
+// one more than 65 536 waypoints is refused at the list, with its key.
+TEST(ScenarioLoad, WaypointsAreBoundedByTheMessagesIndex) {
+  const auto scenario = [](std::size_t waypoints) {
+    std::string text =
+        "format: triflock/1\n"
+        "arena: {min: [-5, -5, 0], max: [15, 5, 3]}\n"
+        "swarm: {count: 1}\n"
+        "mission:\n"
+        "  waypoints: [";
+    for (std::size_t i = 0; i < waypoints; ++i) text += i == 0 ? "[1, 0, 1]" : ", [1, 0, 1]";
+    return text + "]\n";
+  };
+  EXPECT_EQ(LoadScenarioText(scenario(3), "w.yaml").mission.waypoints.size(), 3u);
+  const ScenarioError error = LoadError(scenario(65537), {}, "w.yaml");
+  EXPECT_EQ(error.file, "w.yaml");
+  EXPECT_EQ(error.line, 5);
+  EXPECT_EQ(error.column, 14);
+  EXPECT_EQ(error.key, "mission.waypoints");
+  EXPECT_NE(error.message.find("at most 65536"), std::string::npos) << error.message;
+}
+
 TEST(ScenarioLoad, LatticeIsResolvedToItsExplicitLinks) {
   const sim::WorldDef world = LoadScenarioText(kMinimal, "m.yaml");
   ASSERT_EQ(world.swarm.formation.size(), 4u);

@@ -10,11 +10,14 @@
 // live in the loader: src/scenario/load.cpp, formation.cpp and placement.cpp.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 #include <type_traits>
 #include <vector>
 
+#include "triflock/core/message.hpp"
 #include "triflock/scenario/shapes.hpp"
 #include "triflock/sim/config.hpp"
 
@@ -29,6 +32,7 @@ struct Open { double lo; double hi; };         // lo < v < hi
 struct Closed { double lo; double hi; };       // lo <= v <= hi
 struct IntIn { std::int64_t lo; std::int64_t hi; };  // integer in [lo, hi]
 struct NonEmpty {};                            // a list with at least one entry
+struct MaxEntries { std::size_t max; std::string_view why; };  // a list of at most `max` entries
 struct OmitIfEmpty {};                         // resolved output leaves an empty list out
 struct SingleWaypoint {};                      // input only: one point read into a list of one
 
@@ -38,6 +42,9 @@ struct FormatVersion {};
 inline constexpr std::int64_t kMaxUavs = 10'000'000;
 inline constexpr std::int64_t kMaxForestPillars = 1'000'000;
 inline constexpr double kMaxSteps = 1e9;       // max_time / dt
+// a message relays the team's waypoint index in a 16-bit field (core::Message::waypoint)
+inline constexpr std::size_t kMaxWaypoints =
+    std::size_t{std::numeric_limits<decltype(core::Message::waypoint)>::max()} + 1;
 
 template <class V> void Fields(V& v, sim::SimSettings& s) {
   v("dt", s.dt, Positive{});
@@ -96,7 +103,7 @@ template <class V> void Fields(V& v, sim::IndividualGoal& g) {
 
 template <class V> void Fields(V& v, sim::MissionDef& m) {
   v("goal", m.waypoints, SingleWaypoint{});  // or:
-  v("waypoints", m.waypoints, NonEmpty{});
+  v("waypoints", m.waypoints, NonEmpty{}, MaxEntries{kMaxWaypoints, "a message's waypoint index has 16 bits"});
   v("individual", m.individual, OmitIfEmpty{});
 }
 
