@@ -47,20 +47,22 @@ target_compile_options(triflock_sim PRIVATE ${TRIFLOCK_WARNINGS})
 # --- scenario format 1
 file(GLOB TRIFLOCK_SCENARIO_SOURCES CONFIGURE_DEPENDS src/scenario/*.cpp)
 add_library(triflock_scenario STATIC ${TRIFLOCK_SCENARIO_SOURCES})
-target_link_libraries(triflock_scenario PUBLIC triflock_sim yaml-cpp fmt::fmt)
+# public headers include the sim's and core's; yaml-cpp and fmt only the sources
+target_link_libraries(triflock_scenario PUBLIC triflock_sim triflock_core PRIVATE yaml-cpp fmt::fmt)
 target_compile_options(triflock_scenario PRIVATE ${TRIFLOCK_WARNINGS})
 
 # --- output writers and the report
 include(cmake/report_template.cmake OPTIONAL)
 file(GLOB TRIFLOCK_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(triflock_io STATIC ${TRIFLOCK_IO_SOURCES} ${TRIFLOCK_REPORT_SOURCES})
-target_link_libraries(triflock_io PUBLIC triflock_scenario nlohmann_json::nlohmann_json fmt::fmt)
+# public headers include the sim's and nlohmann/json; the scenario loader and fmt only the sources
+target_link_libraries(triflock_io PUBLIC triflock_sim nlohmann_json::nlohmann_json PRIVATE triflock_scenario fmt::fmt)
 target_compile_options(triflock_io PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${TRIFLOCK_WARNINGS}>)
 
 # --- command line
 file(GLOB TRIFLOCK_APP_SOURCES CONFIGURE_DEPENDS apps/triflock/*.cpp)
 add_executable(triflock ${TRIFLOCK_APP_SOURCES})
-target_link_libraries(triflock PRIVATE triflock_io CLI11::CLI11)
+target_link_libraries(triflock PRIVATE triflock_io triflock_scenario triflock_sim CLI11::CLI11)
 target_compile_options(triflock PRIVATE ${TRIFLOCK_WARNINGS})
 
 if(TRIFLOCK_BUILD_TESTS)

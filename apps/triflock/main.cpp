@@ -1,8 +1,9 @@
 // triflock: the command line (SPEC section 6). Parses arguments and calls the
 // library; nothing else lives here.
 //
-// Exit status: 0 mission accomplished, 1 the run finished but the mission
-// failed, 2 bad input or usage, 130 interrupted.
+// Exit status (README, "Exit status"): 0 mission accomplished (or the command
+// did its work), 1 the run finished but the mission failed, 2 bad input or
+// usage, 3 an output could not be written, 130 interrupted.
 #include <unistd.h>
 
 #include <atomic>
@@ -16,9 +17,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
 #include "triflock/io/bench.hpp"
+#include "triflock/io/output_error.hpp"
 #include "triflock/io/plot.hpp"
 #include "triflock/io/run_output.hpp"
 #include "triflock/scenario/scenario.hpp"
@@ -33,6 +34,7 @@ using Clock = std::chrono::steady_clock;
 constexpr int kExitAccomplished = 0;
 constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitCannotWrite = 3;
 constexpr int kExitInterrupted = 130;
 
 std::atomic<int> g_signal{0};  // the one process-wide flag a signal handler may touch
@@ -83,19 +85,13 @@ int Run(const RunArgs& args) {
   const triflock::sim::WorldDef def = triflock::scenario::LoadScenarioFile(args.scenario, options);
   const triflock::sim::World world = triflock::sim::BuildWorld(def);
   const fs::path dir = args.out_dir.empty() ? fs::path("runs") / def.name : fs::path(args.out_dir);
-  fs::create_directories(dir);
-  // a folder reused from an earlier run must not keep its old results
-  for (const char* name : {"metrics.json", "trajectory.csv", "events.jsonl", "timeseries.csv",
-                           "scenario.resolved.yaml", "report.html"}) {
-    std::error_code ec;
-    fs::remove(dir / name, ec);
-  }
+  triflock::io::PrepareRunFolder(dir);  // a folder reused from an earlier run must not keep its old results
 
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const auto start = Clock::now();
   triflock::sim::Simulation sim(world, args.threads);
-  triflock::io::RunRecorder recorder(dir, sim, triflock::scenario::ResolvedYaml(def));
+  triflock::io::RunRecorder recorder(dir, triflock::scenario::ResolvedYaml(def));
   Progress progress(!args.quiet && isatty(STDERR_FILENO));
   recorder.Record(sim);
   bool interrupted = false;
@@ -140,7 +136,7 @@ int main(int argc, char** argv) {
 
   std::string validate_path;
   std::vector<std::string> validate_sets;
-  auto* validate_cmd = app.add_subcommand("validate", "check a scenario and print nothing but errors");
+  auto* validate_cmd = app.add_subcommand("validate", "check a scenario: one line, its summary or its first error");
   validate_cmd->add_option("scenario", validate_path, "scenario file")->required();
   validate_cmd->add_option("--set", validate_sets, "override a value: key.path=value (repeatable)");
 
@@ -186,9 +182,9 @@ int main(int argc, char** argv) {
   } catch (const triflock::scenario::ScenarioError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
+  } catch (const triflock::io::OutputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
+    return kExitCannotWrite;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;

@@ -1,6 +1,7 @@
 #include "triflock/io/bench.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "triflock/io/output_error.hpp"
 #include "triflock/sim/geometry.hpp"
 #include "triflock/sim/simulation.hpp"
 
@@ -255,7 +257,9 @@ int RunBench(const BenchOptions& o, std::ostream& out) {
   j["collisions"] = {{"uav_obstacle", m.collisions_uav_obstacle}, {"uav_uav", m.collisions_uav_uav}};
   j["messages"] = {{"sent", m.messages_sent}, {"delivered", m.messages_delivered}};
   j["peak_rss_mib"] = PeakRssMib();
+  errno = 0;
   out << j.dump() << std::endl;
+  if (!out) throw OutputError::FromErrno("stdout");  // a closed pipe, a full disk
   return 0;
 }
 

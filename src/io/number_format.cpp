@@ -1,4 +1,4 @@
-#include "triflock/io/number_format.hpp"
+#include "number_format.hpp"
 
 #include <cmath>
 #include <cstring>

@@ -18,7 +18,11 @@
 #include <system_error>
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
+
+#include "triflock/io/output_error.hpp"
+#include "triflock/io/run_output.hpp"
+#include "triflock/scenario/scenario.hpp"
+#include "triflock/sim/config.hpp"
 
 extern char** environ;
 
@@ -251,51 +255,26 @@ std::vector<SeriesRow> ReadTimeseries(const fs::path& path) {
   return kept;
 }
 
-struct Box {
-  double min[3], max[3];
-};
-
 struct ScenarioInfo {
   std::string name;
-  std::optional<Box> arena;
-  std::vector<Box> obstacles;
+  std::optional<sim::Box> arena;
+  std::vector<sim::Box> obstacles;
   double radius = 0.1;
 };
 
-Box ReadBox(const YAML::Node& node, const std::string& where) {
-  Box b{};
-  const YAML::Node lo = node["min"];
-  const YAML::Node hi = node["max"];
-  if (!lo.IsSequence() || !hi.IsSequence() || lo.size() != 3 || hi.size() != 3) {
-    Fail(fmt::format("{}: expected {{ min: [x, y, z], max: [x, y, z] }}", where));
-  }
-  for (std::size_t k = 0; k < 3; ++k) {
-    b.min[k] = lo[k].as<double>();
-    b.max[k] = hi[k].as<double>();
-  }
-  return b;
-}
-
+// The run's scenario.resolved.yaml through the scenario loader (its errors
+// name the file, line, column and key); a folder without one is drawn without
+// arena and obstacles, named after the folder.
 ScenarioInfo ReadScenario(const fs::path& path) {
   ScenarioInfo info;
   info.name = path.parent_path().filename().string();
-  if (!fs::exists(path)) return info;
-  try {
-    const YAML::Node root = YAML::LoadFile(path.string());
-    if (root["name"]) info.name = root["name"].as<std::string>();
-    if (root["arena"]) info.arena = ReadBox(root["arena"], path.string() + ": arena");
-    if (root["uav"] && root["uav"]["radius"]) info.radius = root["uav"]["radius"].as<double>();
-    if (const YAML::Node list = root["obstacles"]; list && list.IsSequence()) {
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const YAML::Node box = list[i]["box"];
-        const std::string where = fmt::format("{}: obstacles[{}]", path.string(), i);
-        if (!box) Fail(where + ": expected a box (the resolved scenario holds boxes only)");
-        info.obstacles.push_back(ReadBox(box, where));
-      }
-    }
-  } catch (const YAML::Exception& e) {
-    Fail(fmt::format("{}:{}:{}: {}", path.string(), e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
+  std::error_code error;
+  if (!fs::exists(path, error)) return info;
+  const sim::WorldDef world = scenario::LoadScenarioFile(path);
+  info.name = world.name;
+  info.arena = sim::Box{world.arena.min, world.arena.max};
+  info.obstacles = world.obstacles;
+  info.radius = world.uav.radius;
   return info;
 }
 
@@ -314,11 +293,7 @@ std::string Quote(std::string_view text) {
 
 std::string QuotePath(const fs::path& path) { return Quote(std::string_view(path.string())); }
 
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) Fail(fmt::format("{}: cannot write", path.string()));
-}
+void WriteText(const fs::path& path, const std::string& text) { WriteFileAtomic(path, text); }
 
 std::string FormatValue(double v) { return std::isnan(v) ? std::string("NaN") : fmt::format("{:.7g}", v); }
 
@@ -326,7 +301,7 @@ struct TempDir {
   fs::path path;
   TempDir() {
     std::string pattern = (fs::temp_directory_path() / "triflock-plot-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) Fail("cannot create a temporary folder for gnuplot");
+    if (!mkdtemp(pattern.data())) throw OutputError::FromErrno(pattern, "cannot create a temporary folder for gnuplot");
     path = pattern;
   }
   ~TempDir() {
@@ -490,7 +465,7 @@ Figure TopViewFigure(const Trajectories& run, const ScenarioInfo& info, const fs
   std::vector<std::string> plots;
   if (!info.obstacles.empty()) {
     std::string data;
-    for (const Box& b : info.obstacles) {
+    for (const sim::Box& b : info.obstacles) {
       data += fmt::format("{} {} {} {}\n", FormatValue((b.min[0] + b.max[0]) / 2), FormatValue((b.min[1] + b.max[1]) / 2),
                           FormatValue((b.max[0] - b.min[0]) / 2), FormatValue((b.max[1] - b.min[1]) / 2));
     }
@@ -589,9 +564,17 @@ std::vector<fs::path> PlotRun(const fs::path& run_dir) {
   const fs::path script_path = tmp.path / "figures.gp";
   WriteText(script_path, script);
   try {
+    // gnuplot only warns when it cannot open an output: create each one first, so
+    // that a folder that cannot be written says so (and exits 3) before it draws
+    for (const auto& output : outputs) {
+      const int fd = ::open(output.first.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0) throw OutputError::FromErrno(output.first);
+      ::close(fd);
+    }
     RunGnuplot(*program, script_path, tmp.path / "gnuplot.log");
     for (const auto& [partial, final_path] : outputs) {
-      if (!fs::exists(partial) || fs::file_size(partial) == 0) {
+      std::error_code error;
+      if (fs::file_size(partial, error) == 0 || error) {
         Fail(fmt::format("gnuplot wrote no {}", final_path.string()));
       }
     }
@@ -602,7 +585,9 @@ std::vector<fs::path> PlotRun(const fs::path& run_dir) {
   }
   std::vector<fs::path> written;
   for (const auto& [partial, final_path] : outputs) {
-    fs::rename(partial, final_path);
+    std::error_code error;
+    fs::rename(partial, final_path, error);
+    if (error) throw OutputError(final_path, error, "cannot rename into place");
     written.push_back(final_path);
   }
   return written;

@@ -1,13 +1,14 @@
 #include "triflock/io/run_output.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <stdexcept>
+#include <iterator>
 
 #include <fmt/format.h>
 
-#include "triflock/io/number_format.hpp"
+#include "number_format.hpp"
 #include "triflock/io/report.hpp"
 
 namespace triflock::io {
@@ -62,16 +63,26 @@ nlohmann::ordered_json EventJson(const sim::Event& e, double dt) {
 
 }  // namespace
 
+void PrepareRunFolder(const fs::path& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw OutputError(dir, error, "cannot create the folder");
+  for (const std::string_view name : kRunFiles) {
+    const fs::path path = dir / name;
+    if (!fs::remove(path, error) && error) throw OutputError(path, error, "cannot remove the earlier run's file");
+  }
+}
+
 AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)) {
   partial_ = path_;
   partial_ += ".partial";
   file_ = std::fopen(partial_.c_str(), "wb");
-  if (!file_) throw std::runtime_error(fmt::format("{}: cannot write: {}", partial_.string(), std::strerror(errno)));
+  if (!file_) throw OutputError::FromErrno(partial_);
 }
 
 AtomicFile::~AtomicFile() {
-  if (file_) {
-    std::fclose(file_);
+  if (file_) std::fclose(file_);
+  if (!committed_) {
     std::error_code ec;
     fs::remove(partial_, ec);
   }
@@ -79,18 +90,27 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::Write(std::string_view bytes) {
   if (bytes.empty()) return;
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
-    throw std::runtime_error(fmt::format("{}: write failed: {}", partial_.string(), std::strerror(errno)));
-  }
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) throw OutputError::FromErrno(partial_);
+}
+
+void AtomicFile::Close() {
+  if (!file_) return;
+  errno = 0;
+  const bool flushed = std::fflush(file_) == 0;
+  const int flush_errno = errno;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!flushed) errno = flush_errno;
+  if (!flushed || !closed) throw OutputError::FromErrno(partial_);
 }
 
 void AtomicFile::Commit() {
-  if (!file_) return;
-  const bool ok = std::fflush(file_) == 0;
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!ok) throw std::runtime_error(fmt::format("{}: write failed", partial_.string()));
-  fs::rename(partial_, path_);
+  if (committed_) return;
+  Close();
+  std::error_code error;
+  fs::rename(partial_, path_, error);
+  if (error) throw OutputError(path_, error, "cannot rename into place");
+  committed_ = true;
 }
 
 void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
@@ -143,7 +163,7 @@ nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bo
   return j;
 }
 
-RunRecorder::RunRecorder(fs::path dir, const sim::Simulation& sim, std::string resolved_yaml)
+RunRecorder::RunRecorder(fs::path dir, std::string resolved_yaml)
     : dir_(std::move(dir)),
       resolved_yaml_(std::move(resolved_yaml)),
       trajectory_(dir_ / "trajectory.csv"),
@@ -151,7 +171,6 @@ RunRecorder::RunRecorder(fs::path dir, const sim::Simulation& sim, std::string r
       timeseries_(dir_ / "timeseries.csv") {
   trajectory_buffer_.Append("t,id,x,y,z,mode,leader\n");
   timeseries_buffer_.Append("t,min_separation_m,formation_error_rms_m,formation_error_max_m,messages_sent\n");
-  (void)sim;
 }
 
 void RunRecorder::FlushBuffers(bool force) {
@@ -311,12 +330,9 @@ void RunRecorder::Record(const sim::Simulation& sim) {
   FlushBuffers(false);
 }
 
-void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool interrupted) {
-  FlushBuffers(true);
-  const sim::Metrics m = sim.metrics();
-  const auto metrics = MetricsJson(m, wall_time_s, interrupted);
+nlohmann::ordered_json RunRecorder::ReportData(const sim::Simulation& sim,
+                                               const nlohmann::ordered_json& metrics) const {
   const sim::World& world = sim.world();
-
   // report data (docs/report-data.md)
   nlohmann::ordered_json data;
   data["format"] = "triflock-report/1";
@@ -358,13 +374,34 @@ void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool in
   data["metrics"] = metrics;
   data["events"] = report_events_;
 
-  trajectory_.Commit();
-  events_.Commit();
-  timeseries_.Commit();
-  WriteFileAtomic(dir_ / "scenario.resolved.yaml", resolved_yaml_);
-  WriteFileAtomic(dir_ / "report.html", RenderReport(data));
-  // metrics.json last: its presence means the folder is complete
-  WriteFileAtomic(dir_ / "metrics.json", metrics.dump(2) + "\n");
+  return data;
+}
+
+void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool interrupted) {
+  FlushBuffers(true);
+  const auto metrics = MetricsJson(sim.metrics(), wall_time_s, interrupted);
+  AtomicFile resolved(dir_ / "scenario.resolved.yaml");
+  resolved.Write(resolved_yaml_);
+  AtomicFile report(dir_ / "report.html");
+  report.Write(RenderReport(ReportData(sim, metrics)));
+  AtomicFile metrics_file(dir_ / "metrics.json");
+  metrics_file.Write(metrics.dump(2) + "\n");
+  // every file is whole under its temporary name: close them all (a full disk
+  // fails here), then rename them into place in the order of kRunFiles
+  AtomicFile* const files[] = {&trajectory_, &events_, &timeseries_, &resolved, &report, &metrics_file};
+  static_assert(std::size(files) == kRunFiles.size());
+  for (AtomicFile* file : files) file->Close();
+  std::size_t placed = 0;
+  try {
+    for (; placed < std::size(files); ++placed) files[placed]->Commit();
+  } catch (const OutputError&) {
+    // a folder without metrics.json is incomplete; take back what was put in place
+    for (std::size_t k = 0; k < placed; ++k) {
+      std::error_code ignored;
+      fs::remove(files[k]->path(), ignored);
+    }
+    throw;
+  }
 }
 
 }  // namespace triflock::io

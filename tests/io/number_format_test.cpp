@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "triflock/io/number_format.hpp"
+#include "io/number_format.hpp"
 
 namespace triflock::io {
 namespace {

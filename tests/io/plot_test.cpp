@@ -1,5 +1,7 @@
 #include "triflock/io/plot.hpp"
 
+#include "triflock/io/output_error.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -39,6 +41,7 @@ struct RunFolder {
     std::ofstream(dir / "scenario.resolved.yaml")
         << "format: triflock/1\nname: \"it's <b>a</b> {test}\"\n"
            "arena: { min: [-4, -4, 0], max: [8, 4, 3] }\nuav: { radius: 0.1 }\n"
+           "swarm: { count: 1, leader_start: [-3, 0, 1] }\nmission: { goal: [7, 0, 1] }\n"
            "obstacles:\n  - box: { min: [2, -1, 0], max: [3, 1, 2] }\n  - box: { min: [5, 2, 0], max: [5.1, 3, 2] }\n";
   }
   ~RunFolder() {
@@ -120,6 +123,36 @@ TEST(PlotRun, NamesAMissingOrMalformedInput) {
   EXPECT_NE(error.find("trajectory.csv:1007: field 'x' is not a number: 'oops'"), std::string::npos) << error;
   std::ofstream(run.dir / "trajectory.csv") << "t,x\n";
   EXPECT_NE(PlotError(run.dir).find("header has no column 'id'"), std::string::npos);
+}
+
+TEST(PlotRun, ReadsTheScenarioThroughTheLoader) {
+  if (!HaveGnuplot()) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
+  RunFolder run;
+  std::ofstream(run.dir / "scenario.resolved.yaml", std::ios::app) << "swarm: { count: 2 }\n";
+  const std::string error = PlotError(run.dir);
+  // the loader's FILE:LINE:COLUMN: KEY: MESSAGE
+  EXPECT_NE(error.find("scenario.resolved.yaml:10:1: swarm: duplicate key"), std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(run.dir / "topview.png"));
+}
+
+TEST(PlotRun, NamesTheFileItCannotWrite) {
+  if (!HaveGnuplot()) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
+  RunFolder run;
+  fs::permissions(run.dir, fs::perms::owner_read | fs::perms::owner_exec);
+  const bool enforced = !std::ofstream(run.dir / "probe");
+  if (!enforced) {
+    fs::permissions(run.dir, fs::perms::owner_all);
+    GTEST_SKIP() << "running as root: folder permissions are not enforced";
+  }
+  try {
+    PlotRun(run.dir);
+    ADD_FAILURE() << "wrote into a read-only folder";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(e.path.parent_path(), run.dir);
+    EXPECT_NE(std::string(e.what()).find("Permission denied"), std::string::npos) << e.what();
+  }
+  fs::permissions(run.dir, fs::perms::owner_all);
+  EXPECT_FALSE(fs::exists(run.dir / "topview.png"));
 }
 
 TEST(PlotRun, ReportsGnuplotsOwnError) {

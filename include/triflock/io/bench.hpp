@@ -35,7 +35,8 @@ struct BenchWorldDef {
 BenchWorldDef MakeBenchWorld(const BenchOptions& options);
 sim::World BuildBenchWorld(const BenchOptions& options);
 
-// Runs the benchmark; returns the process exit status.
+// Runs the benchmark and writes its JSON line to `out` (named "stdout" in
+// errors); returns the process exit status. Throws OutputError if `out` fails.
 int RunBench(const BenchOptions& options, std::ostream& out);
 
 }  // namespace triflock::io

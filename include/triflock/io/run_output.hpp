@@ -2,10 +2,14 @@
 // events.jsonl, timeseries.csv, scenario.resolved.yaml and report.html.
 //
 // Every file is written under a temporary name and renamed into place when it
-// is complete, so a crash or a kill never leaves a truncated file that passes
-// for a whole one.
+// is complete, metrics.json last, so a crash, a kill or a full disk never
+// leaves a truncated file that passes for a whole one, and a folder with
+// metrics.json is complete (docs/robustness.md). What cannot be written
+// throws OutputError (output_error.hpp).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -15,9 +19,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "triflock/io/output_error.hpp"
 #include "triflock/sim/simulation.hpp"
 
 namespace triflock::io {
+
+// The files of a run folder, in the order RunRecorder::Finish puts them in
+// place: metrics.json last, its presence meaning the folder is complete.
+inline constexpr std::array<std::string_view, 6> kRunFiles = {
+    "trajectory.csv", "events.jsonl", "timeseries.csv", "scenario.resolved.yaml", "report.html", "metrics.json"};
+
+// Creates the run folder `dir` if need be and removes the files of an earlier
+// run from it (kRunFiles), so that a reused folder never keeps old results.
+void PrepareRunFolder(const std::filesystem::path& dir);
 
 // A file written under "<name>.partial" and renamed to <name> by Commit().
 class AtomicFile {
@@ -28,12 +42,16 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   void Write(std::string_view bytes);
-  void Commit();  // flush, close, rename into place
+  void Close();   // flush and close the partial file (a full disk shows here at the latest)
+  void Commit();  // Close() if still open, then rename into place
+
+  const std::filesystem::path& path() const { return path_; }
 
  private:
   std::filesystem::path path_;
   std::filesystem::path partial_;
   std::FILE* file_ = nullptr;
+  bool committed_ = false;
 };
 
 // Writes `bytes` to `path` atomically.
@@ -62,16 +80,18 @@ class TextBuffer {
 // Records a run step by step and writes its folder.
 class RunRecorder {
  public:
-  RunRecorder(std::filesystem::path dir, const sim::Simulation& sim, std::string resolved_yaml);
+  RunRecorder(std::filesystem::path dir, std::string resolved_yaml);
 
   // Call once before the first step and after every step.
   void Record(const sim::Simulation& sim);
-  // Writes the remaining files and renames every file into place.
+  // Writes the remaining files and renames every file into place, in the
+  // order of kRunFiles; if one cannot be written, none is left in place.
   void Finish(const sim::Simulation& sim, double wall_time_s, bool interrupted);
 
  private:
   void FlushBuffers(bool force);
   void KeepFrame(const sim::Simulation& sim);
+  nlohmann::ordered_json ReportData(const sim::Simulation& sim, const nlohmann::ordered_json& metrics) const;
 
   std::filesystem::path dir_;
   std::string resolved_yaml_;
