@@ -158,7 +158,6 @@ nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bo
                  {"repairs", m.repairs},
                  {"readings_dropped", m.readings_dropped},
                  {"nan_readings", m.sensor_faults}};
-  j["sensor_faults"] = m.sensor_faults;
   j["wall_time_s"] = wall_time_s;
   return j;
 }

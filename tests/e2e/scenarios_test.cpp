@@ -110,6 +110,8 @@ void ExpectAccomplished(const std::string& name, int uavs) {
   for (const char* key : {"steps", "sim_time_s", "path_length_m", "formation_error_m", "follower_wait_s", "wall_time_s"}) {
     EXPECT_TRUE(m.contains(key)) << key;
   }
+  EXPECT_TRUE(m["faults"].contains("nan_readings")) << name;
+  EXPECT_FALSE(m.contains("sensor_faults")) << name;  // each figure once: faults.nan_readings
 }
 
 std::set<std::string> ModesOf(const std::vector<Row>& rows, int id) {
