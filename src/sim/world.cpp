@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "triflock/core/rules.hpp"
+
 namespace triflock::sim {
 
 namespace {
@@ -36,6 +38,23 @@ std::vector<Vec3> SlotsFromTeam(const WorldDef& def, const std::vector<core::For
   return slots;
 }
 
+// The scenario's values the controller's rules (core/rules.hpp) start from.
+core::ScenarioValues RulesValues(const WorldDef& def) {
+  core::ScenarioValues v;
+  v.step_m = def.planner.step;
+  for (int k = 0; k < 3; ++k) v.weights[k] = def.planner.weights[static_cast<std::size_t>(k)];
+  v.accuracy_m = def.planner.accuracy;
+  v.sensor_range_m = def.sensors.range;
+  v.sensor_fov_deg = def.sensors.fov_deg;
+  v.uav_radius_m = def.uav.radius;
+  v.speed_mps = def.uav.speed;
+  v.boost = def.uav.boost;
+  v.spacing_m = def.swarm.spacing;
+  v.half_angle_deg = def.swarm.half_angle_deg;
+  v.slot_tolerance_m = def.swarm.slot_tolerance;
+  return v;
+}
+
 // Everything that follows from the plan, starts and teams already in `w`.
 void FinishWorld(World& w) {
   const WorldDef& def = w.def;
@@ -63,22 +82,10 @@ void FinishWorld(World& w) {
   w.uav_cell_m = std::max(def.sensors.range + def.uav.radius, def.swarm.spacing);
   w.obstacles = ObstacleIndex(def.obstacles, def.arena, def.sensors.range + def.uav.radius);
 
-  // the parameters every UAV shares
+  // the parameters every UAV shares: the controller's own rules (core/rules.hpp)
+  const core::ScenarioValues rules = RulesValues(def);
   core::ControllerParams& p = w.base_params;
-  p = core::ControllerParams{};
-  p.step_m = def.planner.step;
-  for (int k = 0; k < 3; ++k) p.weights[k] = def.planner.weights[static_cast<std::size_t>(k)];
-  p.accuracy_m = def.planner.accuracy;
-  p.sensor_range_m = def.sensors.range;
-  p.clearance_m = 1.5 * def.uav.radius;
-  // blocked below the distance at which a seen point could pass closer than
-  // the clearance: on the axis after one step, or at the cone's edge abeam
-  p.block_distance_m = std::max(def.planner.step + p.clearance_m, p.clearance_m / w.sin_half);
-  p.keep_out_m = p.clearance_m;
-  p.speed_mps = def.uav.speed;
-  p.boost = def.uav.boost;
-  p.spacing_m = def.swarm.spacing;
-  p.slot_tolerance_m = def.swarm.slot_tolerance;
+  p = core::DeriveControllerParams(rules);
   // the formation plan, for repairs (moving World keeps the vectors' buffers)
   p.links = w.plan_links.data();
   p.team_slots = w.plan_slots.data();
@@ -86,16 +93,10 @@ void FinishWorld(World& w) {
   w.slot_offset_of_side[0] = core::SlotOffset(core::Side::kLeft, def.swarm.spacing, half_angle);
   w.slot_offset_of_side[1] = core::SlotOffset(core::Side::kRight, def.swarm.spacing, half_angle);
 
-  // altitude layers for narrow passages: adjacent slots of a row differ by one
-  // layer; a layer is a whole number of lattice steps of at least 1.5 radii
-  const double row_pitch = 2.0 * def.swarm.spacing * std::sin(half_angle);
-  w.layer_m = row_pitch > 0.0 ? def.planner.step * std::ceil(1.5 * def.uav.radius / def.planner.step - 1e-9) : 0.0;
+  // altitude layers for narrow passages (core::LayerHeight, core::PlanLayer)
+  w.layer_m = core::LayerHeight(rules);
   w.plan_layer.assign(plan, 0.0f);
-  if (row_pitch > 0.0) {
-    for (std::size_t k = 0; k < plan; ++k) {
-      w.plan_layer[k] = static_cast<float>(std::round(2.0 * w.plan_slots[k].y / row_pitch));
-    }
-  }
+  for (std::size_t k = 0; k < plan; ++k) w.plan_layer[k] = core::PlanLayer(rules, w.plan_slots[k].y);
   // (none when no UAV has one: a swarm of independent teams)
   w.has_individual.assign(w.individual.empty() ? 0 : static_cast<std::size_t>(w.count), 0);
   for (const IndividualGoal& g : w.individual) w.has_individual[static_cast<std::size_t>(g.uav)] = 1;
@@ -175,14 +176,9 @@ World BuildWorld(const WorldDef& def) {
   w.waypoints = def.mission.waypoints;
   w.team_waypoint_start = {0, static_cast<std::int32_t>(w.waypoints.size())};
   // the team leader waits for followers to assemble when they start elsewhere
-  double depart = 0.0;
-  if (!def.swarm.starts.empty()) {
-    for (std::size_t i = 1; i < n; ++i) {
-      const Vec3 d = (def.swarm.leader_start + w.plan_slots[i]) - w.starts[i];
-      const double manhattan = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
-      depart = std::max(depart, 2.0 * manhattan / def.uav.speed + 2.0);
-    }
-  }
+  const double depart = def.swarm.starts.empty() ? 0.0
+                                                 : core::TeamDepartTime(RulesValues(def), def.swarm.leader_start,
+                                                                        w.plan_slots.data(), w.starts.data(), w.count);
   w.team_depart_s = {depart};
   // individual goals, one per UAV (a later entry for the same UAV wins)
   w.individual = def.mission.individual;
