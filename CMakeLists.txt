@@ -30,6 +30,11 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# the controller core's assertion tier (include/triflock/core/assert.hpp): on in
+# every build type but Release (Debug, RelWithDebInfo, MinSizeRel, the sanitizer
+# build of tools/sanitize.sh), for every target, so inline core code agrees
+add_compile_definitions($<$<NOT:$<CONFIG:Release>>:TRIFLOCK_ASSERTS>)
+
 set(TRIFLOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # --- controller core: freestanding (no heap, no exceptions, no RTTI, no I/O)

@@ -35,18 +35,7 @@ inline std::optional<Dir> MoveDir(Vec3 from, Vec3 to) {
   return dir;
 }
 
-inline const char* DirName(std::optional<Dir> d) {
-  if (!d) return "hover";
-  switch (*d) {
-    case Dir::kFront: return "front";
-    case Dir::kBack: return "back";
-    case Dir::kLeft: return "left";
-    case Dir::kRight: return "right";
-    case Dir::kTop: return "top";
-    case Dir::kBottom: return "bottom";
-  }
-  return "?";
-}
+inline const char* DirName(std::optional<Dir> d) { return d ? core::DirName(*d) : "hover"; }
 
 // One UAV's controller, ticked with position = its current target.
 class Uav {

@@ -31,7 +31,14 @@ enum class Mode : std::uint8_t {
   kFailed = 8,       // the UAV has failed: it lands and stays (set by the simulator)
 };
 inline constexpr int kModeCount = 9;
-const char* ModeName(Mode mode);
+// the modes' names (index = Mode), as trajectory.csv and events.jsonl write them
+inline constexpr const char* kModeNames[kModeCount] = {"cruise", "avoid_easy", "avoid_medium", "avoid_hard", "wait",
+                                                       "boost",  "layered",    "done",         "failed"};
+constexpr const char* ModeName(Mode mode) {
+  const int k = static_cast<int>(mode);
+  TRIFLOCK_ASSERT(k < kModeCount);
+  return k < kModeCount ? kModeNames[k] : kModeNames[0];
+}
 
 // Search plane of the planner (the paper's 3D-to-two-planes split).
 // kXZ: the out-of-plane fallback of a fixed goal whose YZ search makes no progress

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include "triflock/core/assert.hpp"
+
 namespace triflock::core {
 
 // every length is in metres, every time in seconds.
@@ -25,6 +27,12 @@ constexpr bool operator==(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a
 // The six sensor / move directions, in the fixed tie-break order of the planner.
 enum class Dir : std::uint8_t { kFront = 0, kBack = 1, kLeft = 2, kRight = 3, kTop = 4, kBottom = 5 };
 inline constexpr int kDirCount = 6;
+// the directions' names (index = Dir), as the outputs write them
+inline constexpr const char* kDirNames[kDirCount] = {"front", "back", "left", "right", "top", "bottom"};
+constexpr const char* DirName(Dir d) {
+  TRIFLOCK_ASSERT(static_cast<int>(d) < kDirCount);
+  return kDirNames[static_cast<int>(d)];
+}
 
 constexpr int AxisOf(Dir d) { return static_cast<int>(d) / 2; }             // 0 x, 1 y, 2 z
 constexpr double SignOf(Dir d) { return (static_cast<int>(d) % 2) == 0 ? 1.0 : -1.0; }

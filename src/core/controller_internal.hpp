@@ -1,0 +1,293 @@
+// Private to the controller core: what its concept files share (docs/algorithm.md
+// names the concepts and the file that holds each).
+//   planner.cpp   grid making, cost estimation, the search phases (§3)
+//   epbha.cpp     obstacle classes, the maneuvers, boundary following, escape rules (§4)
+//   follower.cpp  the slot goal, wait / boost, the dissolve, tree repair (§5, §6)
+//   message.cpp   the wire format, the inbox (§5)
+//   controller.cpp  ControllerStep, composing them
+// The small rules every tick or decision runs are `inline` here: the core is a
+// static library built without link-time optimisation, and a call from one file
+// into another costs about as much as such a rule itself.
+#pragma once
+
+#include <cstdint>
+
+#include "triflock/core/assert.hpp"
+#include "triflock/core/controller.hpp"
+
+namespace triflock::core::detail {
+
+inline constexpr double kEps = 1e-9;
+
+// limits of the EPBHA maneuvers, in decisions (lattice steps)
+inline constexpr std::int16_t kMaxClimbSteps = 400;
+inline constexpr std::int16_t kMaxBackOutSteps = 60;
+inline constexpr std::int16_t kMaxFollowSteps = 3000;  // then the follow side flips
+inline constexpr std::int32_t kStallLimit = 600;       // decisions without progress before a forced follow
+inline constexpr std::int32_t kPlaneStall = 400;       // YZ decisions without progress before the XZ fallback
+inline constexpr std::int32_t kSettleStall = 60;       // decisions without progress before a dissolved follower settles
+inline constexpr std::int16_t kNarrowExitSteps = 10;   // decisions out of a passage before leaving the layer
+
+// ---------------------------------------------------------------- planner
+// One search plane: in-plane axes a, b and the normal axis n.
+struct Plane {
+  int a;
+  int b;
+  int n;
+  double wa;
+  double wb;
+};
+
+inline Plane PlaneOf(Phase phase, const ControllerParams& p) {
+  if (phase == Phase::kXY) return {0, 1, 2, p.weights[0], p.weights[1]};
+  if (phase == Phase::kXZ) return {0, 2, 1, p.weights[0], p.weights[2]};
+  TRIFLOCK_ASSERT(phase == Phase::kYZ);
+  return {1, 2, 0, p.weights[1], p.weights[2]};
+}
+
+inline bool InPlane(const Plane& plane, Dir d) { return AxisOf(d) != plane.n; }
+
+// The way out of the plane that passes over an obstacle: +z from the XY
+// plane, -x from the YZ plane, -y from the XZ plane (toward the held
+// coordinate: Opposite(UpOf(plane))).
+inline Dir UpOf(const Plane& plane) { return DirOf(plane.n, plane.n == 2); }
+
+inline double PlaneCost(const Plane& plane, Vec3 at, Vec3 goal) {
+  return plane.wa * Abs(goal[plane.a] - at[plane.a]) + plane.wb * Abs(goal[plane.b] - at[plane.b]);
+}
+
+struct Perception {
+  bool active[kDirCount];
+  bool blocked[kDirCount];
+  double reading[kDirCount];
+};
+
+// A reading is active when it is a number within range (a NaN is not: a
+// faulty reading degrades to "nothing"; ControllerStep counts it).
+inline bool ActiveReading(const ControllerParams& params, double r) {
+  return r >= 0.0 && r <= params.sensor_range_m;
+}
+
+inline Perception Perceive(const ControllerParams& params, const SensorReadings& sensors) {
+  Perception out{};
+  for (int d = 0; d < kDirCount; ++d) {
+    const double r = sensors.range_m[d];
+    out.active[d] = ActiveReading(params, r);
+    out.reading[d] = out.active[d] ? r : kNoReading;
+    out.blocked[d] = out.active[d] && out.reading[d] < params.block_distance_m;
+  }
+  return out;
+}
+
+inline bool Blocked(const Perception& s, Dir d) {
+  TRIFLOCK_ASSERT(static_cast<int>(d) < kDirCount);
+  return s.blocked[static_cast<int>(d)];
+}
+inline bool Active(const Perception& s, Dir d) {
+  TRIFLOCK_ASSERT(static_cast<int>(d) < kDirCount);
+  return s.active[static_cast<int>(d)];
+}
+
+struct Decision {
+  bool move = false;
+  Dir dir = Dir::kFront;
+  Mode mode = Mode::kCruise;
+};
+
+inline Decision Move(Dir d, Mode mode) { return {true, d, mode}; }
+inline Decision Hover(Mode mode) { return {false, Dir::kFront, mode}; }
+
+// The best cost-reducing free in-plane move, in the fixed tie order. Also
+// reports whether any move reduces the cost and the best one ignoring sensors.
+bool GreedyMove(const ControllerParams& params, const Plane& plane, const Perception& s, Vec3 at, Vec3 goal,
+                Dir* best, bool* any_candidate, Dir* best_any);
+
+// The search phase for a UAV at `at` flying to `goal` (docs/algorithm.md §3),
+// with its progress bookkeeping; sets *reached when the goal is reached in
+// both planes.
+Phase ChoosePhase(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,
+                  bool goal_changed, bool* reached);
+
+// The search plane's decision for a UAV standing on a lattice coordinate.
+Decision Plan(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
+              Vec3 at, Vec3 goal, bool is_slot);
+
+// ---------------------------------------------------------------- EPBHA
+// Obstacle class of the active sensors in the search plane (docs/algorithm.md §4).
+inline Mode Classify(const Plane& plane, const Perception& s) {
+  int in_plane = 0;
+  bool normal = false;
+  for (int d = 0; d < kDirCount; ++d) {
+    if (!s.active[d]) continue;
+    if (InPlane(plane, static_cast<Dir>(d))) {
+      ++in_plane;
+    } else {
+      normal = true;
+    }
+  }
+  if (in_plane == 0) return Mode::kCruise;  // nothing, or only a floor / ceiling beside the plane
+  if (normal) return Mode::kAvoidHard;
+  if (in_plane >= 2) return Mode::kAvoidMedium;
+  return Mode::kAvoidEasy;
+}
+
+// The class a maneuver flies under: an obstacle seen only beside the plane is easy.
+inline Mode AvoidClass(Mode cls) { return cls == Mode::kCruise ? Mode::kAvoidEasy : cls; }
+
+inline void ResetManeuver(ControllerState* state) {
+  state->maneuver = Maneuver::kNone;
+  state->seek = 0;
+  state->climb_failed = false;
+  state->loop_flipped = false;
+  state->counter = 0;
+  state->commit = 0;
+  state->pre_turn = 0;
+}
+
+// What the maneuver in progress does at this decision (state->maneuver is
+// not kNone). `done` (maneuver left) means: plan as if there were none.
+struct ManeuverStep {
+  bool done = false;
+  Decision decision;
+};
+// `cls`: Classify's; `cost`: PlaneCost at `at`; `held`: the held coordinate of
+// the phase, `off_hold`: the UAV is off it (Plan).
+ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
+                          const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, double cost, double held,
+                          bool off_hold);
+
+// No free move lowers the cost toward the goal: start the maneuver of the
+// obstacle class `cls` against `blocked` (the best move ignoring sensors).
+Decision StartManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
+                       const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Dir blocked);
+
+// Starts Bug-style boundary following of the obstacle that blocks `blocked`.
+Decision StartFollow(const ControllerParams& params, ControllerState* state, const Plane& plane,
+                     const Perception& s, Vec3 at, Vec3 goal, Dir blocked, Mode mode, bool keep_hit = false);
+
+// Escape rule: a fixed goal whose YZ search has made no progress for
+// kPlaneStall decisions is searched in the XZ plane (docs/algorithm.md §4).
+Decision StartPlaneFallback(ControllerState* state, Vec3 at);
+
+// ---------------------------------------------------------------- follower
+// The whole team's leader: UAV 0, or the follower promoted when it failed.
+inline bool LeadsTeam(const ControllerState& state) { return state.root; }
+
+// The slot rule (public as core::SlotOffsetTo; docs/algorithm.md §6).
+inline Vec3 SlotOffsetRule(const ControllerParams& params, std::int32_t leader) {
+  if (leader == params.leader || leader < 0 || !params.team_slots) return params.slot_offset;
+  TRIFLOCK_ASSERT(params.id - params.team_first >= 0 && params.id - params.team_first < params.count);
+  TRIFLOCK_ASSERT(leader - params.team_first >= 0 && leader - params.team_first < params.count);
+  return params.team_slots[params.id - params.team_first] - params.team_slots[leader - params.team_first];
+}
+
+// The point this UAV is flying to, if it has one: a team leader's waypoint, an
+// individual goal after the dissolve, else the slot behind its leader.
+inline bool CurrentGoal(const ControllerParams& params, const ControllerState& state, Vec3* goal, bool* is_slot) {
+  *is_slot = false;
+  if (LeadsTeam(state)) {
+    if (!state.dissolved) {
+      if (params.waypoint_count <= 0) return false;
+      TRIFLOCK_ASSERT(state.waypoint >= 0 && state.waypoint < params.waypoint_count);
+      *goal = params.waypoints[state.waypoint];
+      return true;
+    }
+    if (params.has_individual_goal) {
+      *goal = params.individual_goal;
+      return true;
+    }
+    return false;
+  }
+  if (state.dissolved && params.has_individual_goal) {
+    *goal = params.individual_goal;
+    return true;
+  }
+  if (!state.has_leader_position) return false;
+  *goal = state.leader_position.ToVec3() + SlotOffsetRule(params, state.leader);
+  *is_slot = true;
+  return true;
+}
+
+// Within one spacing (I_d) of its slot: close enough for a follower to settle
+// for it (the residual is formation error).
+inline bool WithinSpacing(const ControllerParams& params, Vec3 at, Vec3 slot) {
+  const Vec3 delta = slot - at;
+  return Dot(delta, delta) <= params.spacing_m * params.spacing_m;
+}
+
+// After the dissolve a follower that has been avoiding within a spacing of its
+// held slot for kSettleStall decisions without getting closer holds where it
+// is (docs/algorithm.md §5, "Held slots against obstacles"). True when it settles.
+bool SettleAtSlot(const ControllerParams& params, ControllerState* state, Vec3 at, Vec3 slot);
+inline bool MaySettle(const ControllerState& state, bool is_slot) {
+  return is_slot && state.dissolved && state.maneuver != Maneuver::kNone && state.stall >= kSettleStall;
+}
+
+// Followers catch up at boosted speed when away from their slot.
+inline void Boost(const ControllerParams& params, ControllerState* state, Vec3 at, Vec3 goal, bool is_slot,
+                  Decision* decision) {
+  state->boosting = false;
+  if (is_slot && decision->move && !state->dissolved) {
+    const Vec3 delta = goal - at;
+    if (Dot(delta, delta) > params.slot_tolerance_m * params.slot_tolerance_m) {
+      state->boosting = true;
+      if (decision->mode == Mode::kCruise) decision->mode = Mode::kBoost;
+    }
+  }
+}
+
+// The leader has been silent past the timeout: repair the tree (docs/algorithm.md §6).
+void Repair(const ControllerParams& params, ControllerState* state, double now);
+
+// ---------------------------------------------------------------- messages
+inline Message MakeMessage(const ControllerParams& params, ControllerState* state, MessageKind kind, Vec3 at) {
+  Message m;
+  m.kind = kind;
+  m.sender = static_cast<std::uint32_t>(params.id);
+  m.sequence = state->sequence++;
+  m.flags = state->root ? kFlagRoot : 0;
+  m.waypoint = static_cast<std::uint16_t>(state->waypoint);
+  m.position[0] = static_cast<float>(at.x);
+  m.position[1] = static_cast<float>(at.y);
+  m.position[2] = static_cast<float>(at.z);
+  return m;
+}
+
+// What the inbox changed.
+struct InboxNews {
+  bool goal_changed = false;  // a new leader position
+  bool dissolve = false;      // the formation dissolves now
+};
+// Takes the messages from this UAV's leader (input.inbox_count > 0).
+InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, const ControllerInput& input);
+
+// A UAV that guides followers sends its new coordinate (the team leader before
+// the dissolve; a relay also after it, to its own final slot).
+inline bool Guides(const ControllerParams& params, const ControllerState& state) {
+  return LeadsTeam(state) ? !state.dissolved : params.relays && (!state.dissolved || !params.has_individual_goal);
+}
+
+// The dissolve beacon and the heartbeat, once per tick after the decision.
+inline void SendBeacons(const ControllerParams& params, ControllerState* state, double now, ControllerOutput* out) {
+  // dissolve beacon: the team leader, and every relay once it holds its final
+  // slot (or leaves for its own goal), repeats the dissolve message so
+  // followers behind a lost packet still learn it
+  const bool forwards = LeadsTeam(*state) || (params.relays && (state->goal_reached || params.has_individual_goal));
+  if (state->dissolved && forwards && now >= state->next_beacon_s && !out->send) {
+    out->send = true;
+    out->message = MakeMessage(params, state, MessageKind::kDissolve, state->target);
+    state->next_beacon_s = now + params.dissolve_repeat_s;
+  }
+  // heartbeat: a leader that has sent nothing for a while says it is alive
+  // (no position: its followers keep their slot, as the paper's NULL asks)
+  const bool leads = LeadsTeam(*state) || params.relays;
+  if (out->send) {
+    state->next_heartbeat_s = now + params.heartbeat_s;
+  } else if (leads && !(state->dissolved && forwards) && now >= state->next_heartbeat_s) {
+    out->send = true;
+    out->message = MakeMessage(params, state, MessageKind::kAlive, state->target);
+    state->next_heartbeat_s = now + params.heartbeat_s;
+  }
+}
+
+}  // namespace triflock::core::detail
