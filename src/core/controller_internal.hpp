@@ -97,16 +97,100 @@ struct Decision {
 inline Decision Move(Dir d, Mode mode) { return {true, d, mode}; }
 inline Decision Hover(Mode mode) { return {false, Dir::kFront, mode}; }
 
+// Ends the maneuver in progress (none runs afterwards).
+inline void ResetManeuver(ControllerState* state) {
+  state->maneuver = Maneuver::kNone;
+  state->seek = 0;
+  state->climb_failed = false;
+  state->loop_flipped = false;
+  state->counter = 0;
+  state->commit = 0;
+  state->pre_turn = 0;
+}
+
 // The best cost-reducing free in-plane move, in the fixed tie order. Also
 // reports whether any move reduces the cost and the best one ignoring sensors.
-bool GreedyMove(const ControllerParams& params, const Plane& plane, const Perception& s, Vec3 at, Vec3 goal,
-                Dir* best, bool* any_candidate, Dir* best_any);
+inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const Perception& s, Vec3 at,
+                       Vec3 goal, Dir* best, bool* any_candidate, Dir* best_any) {
+  const double here = PlaneCost(plane, at, goal);
+  double best_free_cost = here - kEps;
+  double best_any_cost = here - kEps;
+  bool found = false;
+  *any_candidate = false;
+  for (int d = 0; d < kDirCount; ++d) {
+    const Dir dir = static_cast<Dir>(d);
+    if (!InPlane(plane, dir)) continue;
+    const double cost = PlaneCost(plane, at + params.step_m * UnitOf(dir), goal);
+    if (cost < best_any_cost - kEps) {
+      best_any_cost = cost;
+      *best_any = dir;
+      *any_candidate = true;
+    }
+    if (!s.blocked[d] && cost < best_free_cost - kEps) {
+      best_free_cost = cost;
+      *best = dir;
+      found = true;
+    }
+  }
+  return found;
+}
 
 // The search phase for a UAV at `at` flying to `goal` (docs/algorithm.md §3),
 // with its progress bookkeeping; sets *reached when the goal is reached in
-// both planes.
-Phase ChoosePhase(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,
-                  bool goal_changed, bool* reached);
+// both planes. (Inline: every decision runs it.)
+inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at,
+                         Vec3 goal, bool goal_changed, bool* reached) {
+  // phases: XY search until within accuracy in XY, then YZ search
+  const double dx = goal.x - at.x;
+  const double dy = goal.y - at.y;
+  const double dz = goal.z - at.z;
+  const double acc2 = params.accuracy_m * params.accuracy_m;
+  // a search is done within accuracy once it cannot get closer: the XY search
+  // goes on to the lattice x nearest the goal's (the YZ search holds x), the
+  // YZ search to the nearest lattice (y, z), unless the way there is blocked.
+  // So a follower sits exactly on its slot and errors do not add up a tree.
+  const double half_step = 0.5 * params.step_m;
+  const bool x_settled = Abs(dx) <= half_step + kEps || Blocked(s, DirOf(0, dx > 0.0));
+  auto done_in = [&](Phase ph, double dist2) {
+    if (dist2 > acc2) return false;
+    if (ph == Phase::kXY) return x_settled;
+    Dir best = Dir::kFront;
+    Dir any_best = Dir::kFront;
+    bool any = false;
+    return !GreedyMove(params, PlaneOf(ph, params), s, at, goal, &best, &any, &any_best);
+  };
+  const bool xy_done = done_in(Phase::kXY, dx * dx + dy * dy);
+  const bool yz_done = done_in(Phase::kYZ, dy * dy + dz * dz);
+  // the YZ search holds x: it lasts while x stays within accuracy of the goal
+  // (or a YZ maneuver has left the plane on purpose), so its own sideways
+  // moves do not send it back to the XY search
+  const bool keep_yz = state->phase == Phase::kYZ && !goal_changed &&
+                       (dx * dx <= acc2 || state->maneuver != Maneuver::kNone);
+  // the XZ fallback (Plan) lasts while it avoids or can still get closer
+  const bool keep_xz = state->phase == Phase::kXZ && !goal_changed &&
+                       (state->maneuver != Maneuver::kNone || !done_in(Phase::kXZ, dx * dx + dz * dz));
+  const Phase phase = keep_xz ? Phase::kXZ : (xy_done || keep_yz) ? Phase::kYZ : Phase::kXY;
+  if (phase != state->phase) {
+    state->phase = phase;
+    if (phase == Phase::kXY) state->hold_z = at.z;
+    if (phase == Phase::kYZ) state->hold_x = at.x;
+    ResetManeuver(state);
+  }
+
+  // progress bookkeeping for the no-livelock rule
+  const double cost = PlaneCost(PlaneOf(phase, params), at, goal);
+  if (goal_changed) {
+    state->best_cost = cost;
+    state->stall = 0;
+  } else if (cost < state->best_cost - kEps) {
+    state->best_cost = cost;
+    state->stall = 0;
+  } else {
+    ++state->stall;
+  }
+  *reached = xy_done && yz_done;
+  return phase;
+}
 
 // The search plane's decision for a UAV standing on a lattice coordinate.
 Decision Plan(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
@@ -134,15 +218,6 @@ inline Mode Classify(const Plane& plane, const Perception& s) {
 // The class a maneuver flies under: an obstacle seen only beside the plane is easy.
 inline Mode AvoidClass(Mode cls) { return cls == Mode::kCruise ? Mode::kAvoidEasy : cls; }
 
-inline void ResetManeuver(ControllerState* state) {
-  state->maneuver = Maneuver::kNone;
-  state->seek = 0;
-  state->climb_failed = false;
-  state->loop_flipped = false;
-  state->counter = 0;
-  state->commit = 0;
-  state->pre_turn = 0;
-}
 
 // What the maneuver in progress does at this decision (state->maneuver is
 // not kNone). `done` (maneuver left) means: plan as if there were none.
@@ -258,8 +333,34 @@ struct InboxNews {
   bool goal_changed = false;  // a new leader position
   bool dissolve = false;      // the formation dissolves now
 };
-// Takes the messages from this UAV's leader (input.inbox_count > 0).
-InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, const ControllerInput& input);
+// Takes the messages from this UAV's leader.
+inline InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, const ControllerInput& input) {
+  InboxNews news;
+  for (std::int32_t i = 0; i < input.inbox_count; ++i) {
+    const Message& m = input.inbox[i];
+    if (state->root || static_cast<std::int32_t>(m.sender) != state->leader) continue;
+    state->last_heard_s = input.time_s;
+    state->heard = true;
+    state->leader_is_root = (m.flags & kFlagRoot) != 0;
+    if (m.waypoint < params.waypoint_count) state->waypoint = m.waypoint;  // relayed mission progress
+    if (m.kind == MessageKind::kDissolve) {
+      if (!state->dissolved) {
+        news.dissolve = true;
+        // the dissolve carries where the leader holds: the slot is kept relative to it
+        state->leader_position = {m.position[0], m.position[1], m.position[2]};
+        state->has_leader_position = true;
+      }
+    } else if (m.kind == MessageKind::kPosition && !state->dissolved) {
+      if (!state->has_leader_position || m.sequence > state->leader_sequence) {
+        state->leader_position = {m.position[0], m.position[1], m.position[2]};
+        state->leader_sequence = m.sequence;
+        state->has_leader_position = true;
+        news.goal_changed = true;
+      }
+    }
+  }
+  return news;
+}
 
 // A UAV that guides followers sends its new coordinate (the team leader before
 // the dissolve; a relay also after it, to its own final slot).
