@@ -1,13 +1,15 @@
 // Private to the controller core: what its concept files share (docs/algorithm.md
 // names the concepts and the file that holds each).
-//   planner.cpp   grid making, cost estimation, the search phases (§3)
-//   epbha.cpp     obstacle classes, the maneuvers, boundary following, escape rules (§4)
-//   follower.cpp  the slot goal, wait / boost, the dissolve, tree repair (§5, §6)
-//   message.cpp   the wire format, the inbox (§5)
+//   planner.cpp     grid making, cost estimation, the search phases (§3)
+//   epbha.cpp       obstacle classes, the maneuvers, boundary following, escape rules (§4)
+//   follower.cpp    the slot goal, wait / boost, the dissolve, tree repair (§5, §6)
+//   message.cpp     the wire format (§5)
 //   controller.cpp  ControllerStep, composing them
-// The small rules every tick or decision runs are `inline` here: the core is a
-// static library built without link-time optimisation, and a call from one file
-// into another costs about as much as such a rule itself.
+// The rules every tick or decision runs are `inline` here, in their concept's
+// section (the planner's GreedyMove and ChoosePhase, the follower's CurrentGoal
+// and Boost, the messages' ReadInbox and SendBeacons): the core is a static
+// library built without link-time optimisation, and a call from one file into
+// another costs more than such a rule (tools/controller-instructions.sh).
 #pragma once
 
 #include <cstdint>

@@ -6,7 +6,9 @@
 
 namespace triflock::core {
 
-Vec3 SlotOffsetTo(const ControllerParams& params, std::int32_t leader) { return detail::SlotOffsetRule(params, leader); }
+Vec3 SlotOffsetTo(const ControllerParams& params, std::int32_t leader) {
+  return detail::SlotOffsetRule(params, leader);
+}
 
 namespace detail {
 

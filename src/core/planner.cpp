@@ -1,6 +1,7 @@
 // The planner: grid making, cost estimation and the search phases
 // (docs/algorithm.md §3). Plan hands over to EPBHA (epbha.cpp) when no free
-// move lowers the cost.
+// move lowers the cost; the greedy move and the phase choice, which every
+// decision runs, are inline in controller_internal.hpp.
 #include "controller_internal.hpp"
 
 namespace triflock::core::detail {
