@@ -3,11 +3,11 @@
 //   planner.cpp     grid making, cost estimation, the search phases (§3)
 //   epbha.cpp       obstacle classes, the maneuvers, boundary following, escape rules (§4)
 //   follower.cpp    the slot goal, wait / boost, the dissolve, tree repair (§5, §6)
-//   message.cpp     the wire format (§5)
+//   message.cpp     the wire format, the inbox (§5)
 //   controller.cpp  ControllerStep, composing them
 // The rules every tick or decision runs are `inline` here, in their concept's
 // section (the planner's GreedyMove and ChoosePhase, the follower's CurrentGoal
-// and Boost, the messages' ReadInbox and SendBeacons): the core is a static
+// and Boost, the messages' MakeMessage and SendBeacons): the core is a static
 // library built without link-time optimisation, and a call from one file into
 // another costs more than such a rule (tools/controller-instructions.sh).
 #pragma once
@@ -335,34 +335,8 @@ struct InboxNews {
   bool goal_changed = false;  // a new leader position
   bool dissolve = false;      // the formation dissolves now
 };
-// Takes the messages from this UAV's leader.
-inline InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, const ControllerInput& input) {
-  InboxNews news;
-  for (std::int32_t i = 0; i < input.inbox_count; ++i) {
-    const Message& m = input.inbox[i];
-    if (state->root || static_cast<std::int32_t>(m.sender) != state->leader) continue;
-    state->last_heard_s = input.time_s;
-    state->heard = true;
-    state->leader_is_root = (m.flags & kFlagRoot) != 0;
-    if (m.waypoint < params.waypoint_count) state->waypoint = m.waypoint;  // relayed mission progress
-    if (m.kind == MessageKind::kDissolve) {
-      if (!state->dissolved) {
-        news.dissolve = true;
-        // the dissolve carries where the leader holds: the slot is kept relative to it
-        state->leader_position = {m.position[0], m.position[1], m.position[2]};
-        state->has_leader_position = true;
-      }
-    } else if (m.kind == MessageKind::kPosition && !state->dissolved) {
-      if (!state->has_leader_position || m.sequence > state->leader_sequence) {
-        state->leader_position = {m.position[0], m.position[1], m.position[2]};
-        state->leader_sequence = m.sequence;
-        state->has_leader_position = true;
-        news.goal_changed = true;
-      }
-    }
-  }
-  return news;
-}
+// Takes the messages from this UAV's leader (input.inbox_count > 0; message.cpp).
+InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, const ControllerInput& input);
 
 // A UAV that guides followers sends its new coordinate (the team leader before
 // the dissolve; a relay also after it, to its own final slot).

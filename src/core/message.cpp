@@ -1,11 +1,12 @@
-// Messages (docs/algorithm.md §5): the wire format. How a controller takes its
-// leader's messages from the inbox and what it sends when (a new coordinate,
-// the dissolve beacon, the heartbeat) are the per-tick rules ReadInbox,
-// MakeMessage, Guides and SendBeacons in controller_internal.hpp.
+// Messages (docs/algorithm.md §5): the wire format, and how a controller takes
+// its leader's messages from the inbox. What it sends when (a new coordinate,
+// the dissolve beacon, the heartbeat) are the per-tick rules MakeMessage,
+// Guides and SendBeacons in controller_internal.hpp.
 #include "triflock/core/message.hpp"
 
 #include <cstring>
 
+#include "controller_internal.hpp"
 
 namespace triflock::core {
 
@@ -55,5 +56,37 @@ bool DecodeMessage(const std::uint8_t* in, std::size_t size, Message* message) {
   *message = m;
   return true;
 }
+
+namespace detail {
+
+InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, const ControllerInput& input) {
+  InboxNews news;
+  for (std::int32_t i = 0; i < input.inbox_count; ++i) {
+    const Message& m = input.inbox[i];
+    if (state->root || static_cast<std::int32_t>(m.sender) != state->leader) continue;
+    state->last_heard_s = input.time_s;
+    state->heard = true;
+    state->leader_is_root = (m.flags & kFlagRoot) != 0;
+    if (m.waypoint < params.waypoint_count) state->waypoint = m.waypoint;  // relayed mission progress
+    if (m.kind == MessageKind::kDissolve) {
+      if (!state->dissolved) {
+        news.dissolve = true;
+        // the dissolve carries where the leader holds: the slot is kept relative to it
+        state->leader_position = {m.position[0], m.position[1], m.position[2]};
+        state->has_leader_position = true;
+      }
+    } else if (m.kind == MessageKind::kPosition && !state->dissolved) {
+      if (!state->has_leader_position || m.sequence > state->leader_sequence) {
+        state->leader_position = {m.position[0], m.position[1], m.position[2]};
+        state->leader_sequence = m.sequence;
+        state->has_leader_position = true;
+        news.goal_changed = true;
+      }
+    }
+  }
+  return news;
+}
+
+}  // namespace detail
 
 }  // namespace triflock::core
