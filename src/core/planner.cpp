@@ -1,0 +1,64 @@
+// The planner: grid making, cost estimation and the search phases
+// (docs/algorithm.md §3). Plan hands over to EPBHA (epbha.cpp) when no free
+// move lowers the cost; the greedy move and the phase choice, which every
+// decision runs, are inline in controller_internal.hpp.
+#include "controller_internal.hpp"
+
+namespace triflock::core::detail {
+
+Decision Plan(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
+              Vec3 at, Vec3 goal, bool is_slot) {
+  const Mode cls = Classify(plane, s);
+  const double cost = PlaneCost(plane, at, goal);
+
+  // keep-out reflex: something unseen came too close, step away from it first
+  for (int d = 0; d < kDirCount; ++d) {
+    if (s.active[d] && s.reading[d] < params.keep_out_m) {
+      const Dir away = Opposite(static_cast<Dir>(d));
+      if (!Blocked(s, away)) return Move(away, AvoidClass(cls));
+    }
+  }
+
+  // the held coordinate of the phase (altitude in XY, x in YZ), with the
+  // passage layer of this UAV while it is inside a narrow passage
+  const double held = plane.n == 2 ? state->hold_z + (state->layered ? params.layer_offset_m : 0.0) : state->hold_x;
+  const bool off_hold = Abs(at[plane.n] - held) >= params.step_m * 0.5;
+
+  if (MaySettle(*state, is_slot) && SettleAtSlot(params, state, at, goal)) return Hover(Mode::kDone);
+
+  // a fixed goal that the YZ search (x held) has not got closer to: search the XZ plane
+  if (plane.n == 0 && (LeadsTeam(*state) || state->dissolved) && state->stall > kPlaneStall) {
+    return StartPlaneFallback(state, at);
+  }
+
+  if (state->maneuver != Maneuver::kNone) {
+    const ManeuverStep step = StepManeuver(params, state, plane, s, at, goal, is_slot, cls, cost, held, off_hold);
+    if (!step.done) return step.decision;
+  }
+
+  // no maneuver: return to the held coordinate, then cost descent
+  if (off_hold) {
+    const Dir toward = DirOf(plane.n, held > at[plane.n]);
+    if (!Blocked(s, toward)) return Move(toward, state->layered ? Mode::kLayered : cls);
+  }
+  Dir best = Dir::kFront;
+  Dir best_blocked = Dir::kFront;
+  bool any = false;
+  if (state->stall > kStallLimit) {
+    // no progress for too long (e.g. greedy and maneuvers trading places): follow
+    state->stall = 0;
+    state->best_cost = cost;
+    GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked);
+    return StartFollow(params, state, plane, s, at, goal, best_blocked, AvoidClass(cls));
+  }
+  if (GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked)) {
+    return Move(best, state->layered ? Mode::kLayered : cls);
+  }
+  if (!any) return Hover(Mode::kWait);  // the lattice's closest point to the goal
+  // blocked toward the goal. A follower near its slot hovers there: the slot
+  // moves on with the leader, and its residual is formation error, not a maze.
+  if (is_slot && !state->dissolved && WithinSpacing(params, at, goal)) return Hover(Mode::kWait);
+  return StartManeuver(params, state, plane, s, at, goal, is_slot, cls, best_blocked);
+}
+
+}  // namespace triflock::core::detail
