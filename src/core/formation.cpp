@@ -36,15 +36,20 @@ constexpr std::int32_t kOnPath = 4;
 constexpr std::int32_t kRooted = 8;
 }  // namespace
 
-bool IsFormationTree(std::int32_t count, const FormationLink* links, std::int32_t* scratch) {
-  if (count <= 0 || links[0].leader != -1) return false;
+FormationCheck CheckFormationTree(std::int32_t count, const FormationLink* links, std::int32_t* scratch) {
+  if (count <= 0 || links[0].leader != -1) return {FormationFault::kNoRoot, 0, -1};
   for (std::int32_t i = 0; i < count; ++i) scratch[i] = 0;
   // at most one follower per side of each leader
   for (std::int32_t i = 1; i < count; ++i) {
     const std::int32_t leader = links[i].leader;
-    if (leader < 0 || leader >= count || leader == i) return false;
+    if (leader < 0 || leader >= count) return {FormationFault::kLeaderOutOfRange, i, leader};
+    if (leader == i) return {FormationFault::kSelfLead, i, leader};
     const std::int32_t bit = links[i].side == Side::kLeft ? kLeftUsed : kRightUsed;
-    if (scratch[leader] & bit) return false;
+    if (scratch[leader] & bit) {
+      std::int32_t taken = 1;  // the earlier follower on that side (only looked for on a fault)
+      while (links[taken].leader != leader || links[taken].side != links[i].side) ++taken;
+      return {FormationFault::kSideTaken, i, taken};
+    }
     scratch[leader] |= bit;
   }
   // every chain of leaders reaches UAV 0: walk up marking the path, stop at a
@@ -53,7 +58,7 @@ bool IsFormationTree(std::int32_t count, const FormationLink* links, std::int32_
   for (std::int32_t i = 1; i < count; ++i) {
     std::int32_t at = i;
     while (!(scratch[at] & kRooted)) {
-      if (scratch[at] & kOnPath) return false;
+      if (scratch[at] & kOnPath) return {FormationFault::kCycle, at, links[at].leader};
       scratch[at] |= kOnPath;
       at = links[at].leader;
     }
@@ -61,7 +66,7 @@ bool IsFormationTree(std::int32_t count, const FormationLink* links, std::int32_
       scratch[at] = (scratch[at] & ~kOnPath) | kRooted;
     }
   }
-  return true;
+  return {};
 }
 
 void SlotPositions(std::int32_t count, const FormationLink* links, double spacing_m,

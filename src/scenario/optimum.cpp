@@ -157,19 +157,7 @@ Reachability CheckReachability(const sim::WorldDef& world) {
     at = next;
   }
   if (!world.mission.individual.empty()) {
-    // slot offsets of the formation tree (the loader lists count - 1 links)
-    const auto n = static_cast<std::size_t>(world.swarm.count);
-    std::vector<core::FormationLink> links(n);
-    if (world.swarm.formation.size() + 1 == n) {
-      links[0] = {-1, core::Side::kLeft};
-      std::copy(world.swarm.formation.begin(), world.swarm.formation.end(), links.begin() + 1);
-    } else {
-      core::LatticeFormation(world.swarm.count, links.data());
-    }
-    std::vector<sim::Vec3> slots(n);
-    std::vector<std::int32_t> scratch(n);
-    core::SlotPositions(world.swarm.count, links.data(), world.swarm.spacing,
-                        world.swarm.half_angle_deg * core::kPi / 180.0, slots.data(), scratch.data());
+    const std::vector<sim::Vec3> slots = sim::FormationSlots(world.swarm);
     const sim::Vec3 goal = world.mission.waypoints.back();
     for (std::size_t k = 0; k < world.mission.individual.size(); ++k) {
       const auto& ind = world.mission.individual[k];

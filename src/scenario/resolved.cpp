@@ -1,11 +1,9 @@
-// The resolved scenario (scenario.resolved.yaml) and the start positions.
+// The resolved scenario (scenario.resolved.yaml).
 #include <fmt/format.h>
 
-#include <cassert>
-
-#include "triflock/core/formation.hpp"
 #include "triflock/scenario/fields.hpp"
 #include "triflock/scenario/scenario.hpp"
+#include "triflock/sim/world.hpp"
 
 namespace triflock::scenario {
 
@@ -125,18 +123,6 @@ class Writer {
   bool first_ = true;
 };
 
-std::vector<core::FormationLink> FullLinks(const sim::SwarmDef& swarm) {
-  std::vector<core::FormationLink> links(static_cast<std::size_t>(std::max(swarm.count, 0)));
-  if (swarm.formation.empty()) {
-    core::LatticeFormation(swarm.count, links.data());
-  } else {
-    assert(swarm.formation.size() + 1 == links.size());
-    links[0] = {-1, core::Side::kLeft};
-    std::copy(swarm.formation.begin(), swarm.formation.end(), links.begin() + 1);
-  }
-  return links;
-}
-
 }  // namespace
 
 std::string ResolvedYaml(const sim::WorldDef& world) {
@@ -144,7 +130,7 @@ std::string ResolvedYaml(const sim::WorldDef& world) {
   Writer writer(out);
   if (world.swarm.formation.empty() && world.swarm.count > 1) {
     sim::WorldDef copy = world;  // the lattice written out as its explicit list
-    const auto links = FullLinks(copy.swarm);
+    const auto links = sim::FormationLinks(copy.swarm);
     copy.swarm.formation.assign(links.begin() + 1, links.end());
     fields::Fields(writer, copy);
   } else {
@@ -152,18 +138,6 @@ std::string ResolvedYaml(const sim::WorldDef& world) {
     fields::Fields(writer, const_cast<sim::WorldDef&>(world));
   }
   return out;
-}
-
-std::vector<sim::Vec3> StartPositions(const sim::WorldDef& world) {
-  if (!world.swarm.starts.empty()) return world.swarm.starts;
-  const std::int32_t count = std::max(world.swarm.count, 0);
-  const auto links = FullLinks(world.swarm);
-  std::vector<sim::Vec3> starts(static_cast<std::size_t>(count));
-  std::vector<std::int32_t> scratch(static_cast<std::size_t>(count));
-  core::SlotPositions(count, links.data(), world.swarm.spacing, world.swarm.half_angle_deg * core::kPi / 180.0,
-                      starts.data(), scratch.data());
-  for (sim::Vec3& start : starts) start = world.swarm.leader_start + start;
-  return starts;
 }
 
 }  // namespace triflock::scenario

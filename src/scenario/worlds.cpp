@@ -351,11 +351,11 @@ Draft DrawWorld(const std::string& name, int n, WorldKind kind, std::uint64_t dr
   b += fmt::format("  leader_start: {}\n", P3(leader));
 
   // slot offsets of the lattice (for the assembly time and individual flights)
-  std::vector<core::FormationLink> links(static_cast<std::size_t>(n));
-  core::LatticeFormation(n, links.data());
-  std::vector<Vec3> slots(static_cast<std::size_t>(n));
-  std::vector<std::int32_t> scratch(static_cast<std::size_t>(n));
-  core::SlotPositions(n, links.data(), kSpacing, half_angle, slots.data(), scratch.data());
+  sim::SwarmDef lattice;
+  lattice.count = n;
+  lattice.spacing = kSpacing;
+  lattice.half_angle_deg = kHalfAngle;
+  const std::vector<Vec3> slots = sim::FormationSlots(lattice);
   auto manhattan = [](Vec3 a, Vec3 c) { return std::abs(a.x - c.x) + std::abs(a.y - c.y) + std::abs(a.z - c.z); };
 
   std::vector<Vec3> starts;
@@ -433,14 +433,7 @@ std::string Assemble(const Draft& d, double max_time) {
 // every box by the reference clearance: room for the swarm to arrive.
 bool GoalHasRoom(const sim::WorldDef& w) {
   const double c = ReferenceClearance(w);
-  const auto n = static_cast<std::size_t>(w.swarm.count);
-  std::vector<core::FormationLink> links(n);
-  links[0] = {-1, core::Side::kLeft};
-  std::copy(w.swarm.formation.begin(), w.swarm.formation.end(), links.begin() + 1);
-  std::vector<Vec3> slots(n);
-  std::vector<std::int32_t> scratch(n);
-  core::SlotPositions(w.swarm.count, links.data(), w.swarm.spacing, w.swarm.half_angle_deg * core::kPi / 180.0,
-                      slots.data(), scratch.data());
+  const std::vector<Vec3> slots = sim::FormationSlots(w.swarm);
   const Vec3 g = w.mission.waypoints.back();
   for (const Vec3& s : slots) {
     const Vec3 p{g.x + s.x, g.y + s.y, g.z + s.z};

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "triflock/core/assert.hpp"
 #include "triflock/core/rules.hpp"
 
 namespace triflock::sim {
@@ -11,31 +12,15 @@ namespace triflock::sim {
 namespace {
 
 std::vector<core::FormationLink> FullLinks(const WorldDef& def) {
-  const std::int32_t n = def.swarm.count;
-  std::vector<core::FormationLink> links(static_cast<std::size_t>(n));
-  if (def.swarm.formation.empty()) {
-    core::LatticeFormation(n, links.data());
-  } else {
-    if (static_cast<std::int32_t>(def.swarm.formation.size()) != n - 1) {
-      throw std::invalid_argument("swarm.formation must list UAVs 1..count-1");
-    }
-    links[0] = {-1, core::Side::kLeft};
-    std::copy(def.swarm.formation.begin(), def.swarm.formation.end(), links.begin() + 1);
+  if (!def.swarm.formation.empty() && static_cast<std::int32_t>(def.swarm.formation.size()) != def.swarm.count - 1) {
+    throw std::invalid_argument("swarm.formation must list UAVs 1..count-1");
   }
-  std::vector<std::int32_t> scratch(static_cast<std::size_t>(n));
-  if (!core::IsFormationTree(n, links.data(), scratch.data())) {
+  std::vector<core::FormationLink> links = FormationLinks(def.swarm);
+  std::vector<std::int32_t> scratch(links.size());
+  if (!core::IsFormationTree(def.swarm.count, links.data(), scratch.data())) {
     throw std::invalid_argument("swarm.formation is not a tree rooted at UAV 0");
   }
   return links;
-}
-
-std::vector<Vec3> SlotsFromTeam(const WorldDef& def, const std::vector<core::FormationLink>& links) {
-  const std::int32_t n = def.swarm.count;
-  std::vector<Vec3> slots(static_cast<std::size_t>(n));
-  std::vector<std::int32_t> scratch(static_cast<std::size_t>(n));
-  core::SlotPositions(n, links.data(), def.swarm.spacing, def.swarm.half_angle_deg * core::kPi / 180.0, slots.data(),
-                      scratch.data());
-  return slots;
 }
 
 // The scenario's values the controller's rules (core/rules.hpp) start from.
@@ -150,10 +135,29 @@ void World::PatchParams(std::int32_t i, core::ControllerParams* params) const {
   }
 }
 
+std::vector<core::FormationLink> FormationLinks(const SwarmDef& swarm) {
+  std::vector<core::FormationLink> links(static_cast<std::size_t>(std::max(swarm.count, 0)));
+  if (swarm.formation.empty()) {
+    core::LatticeFormation(swarm.count, links.data());
+  } else {
+    TRIFLOCK_ASSERT(swarm.formation.size() + 1 == links.size());
+    links[0] = {-1, core::Side::kLeft};
+    std::copy(swarm.formation.begin(), swarm.formation.end(), links.begin() + 1);
+  }
+  return links;
+}
+
+std::vector<Vec3> FormationSlots(const SwarmDef& swarm, const std::vector<core::FormationLink>& links) {
+  std::vector<Vec3> slots(links.size());
+  std::vector<std::int32_t> scratch(links.size());
+  core::SlotPositions(static_cast<std::int32_t>(links.size()), links.data(), swarm.spacing,
+                      swarm.half_angle_deg * core::kPi / 180.0, slots.data(), scratch.data());
+  return slots;
+}
+
 std::vector<Vec3> StartPositions(const WorldDef& def) {
   if (!def.swarm.starts.empty()) return def.swarm.starts;
-  const auto links = FullLinks(def);
-  auto slots = SlotsFromTeam(def, links);
+  auto slots = FormationSlots(def.swarm, FullLinks(def));
   for (Vec3& s : slots) s = def.swarm.leader_start + s;
   return slots;
 }
@@ -167,7 +171,7 @@ World BuildWorld(const WorldDef& def) {
   const auto n = static_cast<std::size_t>(w.count);
   // one team: the plan is the whole swarm's
   w.plan_links = FullLinks(def);
-  w.plan_slots = SlotsFromTeam(def, w.plan_links);
+  w.plan_slots = FormationSlots(def.swarm, w.plan_links);
   w.starts = StartPositions(def);
 
   // one team, rooted at UAV 0

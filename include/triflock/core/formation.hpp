@@ -35,10 +35,24 @@ void LatticeFormation(std::int32_t count, FormationLink* links);
 // Row of UAV `id` in the lattice layout (0 for the team leader).
 std::int32_t LatticeRow(std::int32_t id);
 
+// What is wrong with a formation, the first fault found: UAV 0 not the root,
+// then for UAVs 1..count-1 in order a leader out of range, a UAV leading
+// itself, a side of a leader taken twice, then a chain of leaders that goes
+// round in a cycle instead of reaching UAV 0.
+enum class FormationFault : std::uint8_t { kNone, kNoRoot, kLeaderOutOfRange, kSelfLead, kSideTaken, kCycle };
+struct FormationCheck {
+  FormationFault fault = FormationFault::kNone;
+  std::int32_t uav = -1;    // the UAV whose link is at fault (kCycle: the first met twice on its walk)
+  std::int32_t other = -1;  // its leader; kSideTaken: the earlier follower on that side
+};
+
 // Checks that links[0..count) is a tree rooted at UAV 0 (links[0].leader = -1)
 // in which every leader has at most one follower per side. `scratch` holds
 // `count` entries of caller-supplied workspace. O(count).
-bool IsFormationTree(std::int32_t count, const FormationLink* links, std::int32_t* scratch);
+FormationCheck CheckFormationTree(std::int32_t count, const FormationLink* links, std::int32_t* scratch);
+inline bool IsFormationTree(std::int32_t count, const FormationLink* links, std::int32_t* scratch) {
+  return CheckFormationTree(count, links, scratch).fault == FormationFault::kNone;
+}
 
 // Position of every UAV's slot relative to UAV 0 (the team leader), following
 // the tree: offsets[0] = {0,0,0}. Requires IsFormationTree; `scratch` holds

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "triflock/sim/config.hpp"
+#include "triflock/sim/world.hpp"  // sim::StartPositions, sim::FormationLinks of a loaded world
 
 namespace triflock::scenario {
 
@@ -61,10 +62,5 @@ sim::WorldDef LoadScenarioText(std::string_view text, std::string_view file_name
 // WorldDef: doubles printed shortest-round-trip, obstacles as `box:` entries,
 // the formation as an explicit list, `starts` only when given. Deterministic bytes.
 std::string ResolvedYaml(const sim::WorldDef& world);
-
-// Start positions of all UAVs, UAV 0 first (m): swarm.starts if given, else
-// swarm.leader_start plus each UAV's slot offset in the formation tree.
-// Requires a valid world (as loaded).
-std::vector<sim::Vec3> StartPositions(const sim::WorldDef& world);
 
 }  // namespace triflock::scenario

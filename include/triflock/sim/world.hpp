@@ -124,8 +124,17 @@ struct World {
   }
 };
 
+// The formation tree of the whole swarm, UAV 0 first (links[0].leader = -1):
+// swarm.formation when listed (it must name UAVs 1..count-1), else the lattice
+// layout. Not checked: the loader validates it (core::CheckFormationTree).
+std::vector<core::FormationLink> FormationLinks(const SwarmDef& swarm);
+// m, every UAV's slot relative to UAV 0 in that tree (swarm.spacing and
+// half_angle_deg), UAV 0 first ({0, 0, 0}).
+std::vector<Vec3> FormationSlots(const SwarmDef& swarm, const std::vector<core::FormationLink>& links);
+inline std::vector<Vec3> FormationSlots(const SwarmDef& swarm) { return FormationSlots(swarm, FormationLinks(swarm)); }
+
 // Start positions of all UAVs (UAV 0 first): swarm.starts if given, else the
-// team leader's start plus each slot's offset.
+// team leader's start plus each slot's offset. Requires a valid world (as loaded).
 std::vector<Vec3> StartPositions(const WorldDef& def);
 
 // Builds the model. The WorldDef must be valid (triflock::scenario validates it).
