@@ -10,6 +10,7 @@
 #include "triflock/core/controller.hpp"
 #include "triflock/io/bench.hpp"
 #include "triflock/sim/geometry.hpp"
+#include "triflock/sim/random.hpp"
 #include "triflock/sim/simulation.hpp"
 #include "triflock/sim/world.hpp"
 
@@ -82,8 +83,8 @@ void SixSensorQuery(benchmark::State& state) {
   const sim::Vec3 size = def.base.arena.max - def.base.arena.min;
   while (points.size() < 4096) {
     const sim::Box& b = def.base.obstacles[rng() % def.base.obstacles.size()];
-    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-    const double v = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    const double u = sim::UnitFromBits(rng());
+    const double v = sim::UnitFromBits(rng());
     const core::Vec3 p{b.min.x - 1.0 + (b.max.x - b.min.x + 2.0) * u, b.min.y - 1.0 + (b.max.y - b.min.y + 2.0) * v,
                        1.5};
     if (p.x > def.base.arena.min.x && p.x < def.base.arena.min.x + size.x && !sim::Contains(b, p)) points.push_back(p);

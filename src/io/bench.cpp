@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "triflock/sim/geometry.hpp"
+#include "triflock/sim/random.hpp"
 #include "triflock/sim/simulation.hpp"
 
 namespace triflock::io {
@@ -28,7 +29,7 @@ constexpr double kClear = 0.6;           // m, starts and goals keep this far fr
 constexpr int kTries = 16;               // jittered positions tried per start cell or goal
 
 // uniform in [0, 1) from a 64-bit engine, the same on every platform
-double Uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double Uniform(std::mt19937_64& rng) { return sim::UnitFromBits(rng()); }
 
 // pillars near a point: a uniform grid of the pillars' reach-expanded boxes
 class PillarLookup {

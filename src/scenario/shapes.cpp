@@ -42,8 +42,6 @@ sim::Box PillarBox(const PillarShape& pillar, double floor_z) {
           {pillar.at[0] + half, pillar.at[1] + half, floor_z + pillar.height}};
 }
 
-double UnitFromBits(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
-
 std::vector<sim::Box> ForestCandidates(const ForestShape& forest, std::uint64_t seed, double floor_z) {
   std::mt19937_64 generator(seed);
   std::vector<sim::Box> pillars;
@@ -64,10 +62,8 @@ std::vector<sim::Box> ForestCandidates(const ForestShape& forest, std::uint64_t 
 
 std::uint64_t DefaultForestSeed(std::uint64_t scenario_seed, std::size_t obstacle_index) {
   // SplitMix64 (Steele, Lea, Flood 2014): one step from the scenario seed
-  std::uint64_t z = scenario_seed + (static_cast<std::uint64_t>(obstacle_index) + 1) * 0x9E3779B97F4A7C15ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  // (SplitMix64 adds the last 0x9E3779B97F4A7C15 itself)
+  return sim::SplitMix64(scenario_seed + static_cast<std::uint64_t>(obstacle_index) * 0x9E3779B97F4A7C15ULL);
 }
 
 }  // namespace triflock::scenario

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "random.hpp"
+#include "triflock/sim/random.hpp"
 
 namespace triflock::sim {
 

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <limits>
 
-#include "random.hpp"
+#include "triflock/sim/random.hpp"
 #include "triflock/sim/geometry.hpp"
 #include "uav_grid.hpp"
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim_harness.hpp"
+#include "triflock/sim/random.hpp"
 
 namespace triflock::sim {
 namespace {
@@ -112,10 +113,9 @@ TEST(EpbhaEscape, LowBoxBeforeAWallEnd) {
 
 // Deterministic on every platform (std::uniform_real_distribution is not).
 double Uniform(std::uint64_t* state) {
-  std::uint64_t z = (*state += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  const std::uint64_t z = *state;
+  *state += 0x9e3779b97f4a7c15ULL;
+  return UnitFromBits(SplitMix64(z));
 }
 
 TEST(EpbhaEscape, RandomClutterIsAlwaysCrossed) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "triflock/sim/config.hpp"
+#include "triflock/sim/random.hpp"
 
 namespace triflock::scenario {
 
@@ -59,7 +60,7 @@ std::array<sim::Box, 5> TableBoxes(const TableShape& table, double floor_z);
 sim::Box PillarBox(const PillarShape& pillar, double floor_z);
 
 // Maps a raw 64-bit generator output to [0, 1): (bits >> 11) * 2^-53.
-double UnitFromBits(std::uint64_t bits);
+using sim::UnitFromBits;
 
 // The forest's `count` candidate pillars in draw order. Pillar i uses the
 // generator's outputs 2i (x) and 2i + 1 (y):
