@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "triflock/sim/cell_grid.hpp"
 #include "triflock/sim/geometry.hpp"
 #include "triflock/sim/random.hpp"
 #include "triflock/sim/simulation.hpp"
@@ -38,32 +39,14 @@ class PillarLookup {
       : boxes_(boxes), origin_(arena.min), cell_(cell) {
     nx_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((arena.max.x - arena.min.x) / cell)));
     ny_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((arena.max.y - arena.min.y) / cell)));
-    start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
-    for (int pass = 0; pass < 2; ++pass) {
-      std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
-      for (std::size_t i = 0; i < boxes.size(); ++i) {
-        ForCells(boxes[i].min.x - kClear, boxes[i].max.x + kClear, boxes[i].min.y - kClear, boxes[i].max.y + kClear,
-                 [&](std::size_t c) {
-                   if (pass == 0) {
-                     ++start_[c + 1];
-                   } else {
-                     ids_[static_cast<std::size_t>(fill[c]++)] = static_cast<std::int32_t>(i);
-                   }
-                 });
-      }
-      if (pass == 0) {
-        for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-        ids_.resize(static_cast<std::size_t>(start_.back()));
-      }
-    }
+    grid_.Bucket(static_cast<std::size_t>(nx_ * ny_), boxes.size(), [&](std::size_t i, auto&& add) {
+      ForCells(boxes[i].min.x - kClear, boxes[i].max.x + kClear, boxes[i].min.y - kClear, boxes[i].max.y + kClear, add);
+    });
   }
   // no pillar within kClear of p
   bool Clear(sim::Vec3 p) const {
-    const std::size_t c = Cell(p.x, p.y);
-    for (std::int32_t s = start_[c]; s < start_[c + 1]; ++s) {
-      if (sim::DistanceToBox(boxes_[static_cast<std::size_t>(ids_[static_cast<std::size_t>(s)])], p) <= kClear) {
-        return false;
-      }
+    for (std::int32_t id : grid_.Cell(Cell(p.x, p.y))) {
+      if (sim::DistanceToBox(boxes_[static_cast<std::size_t>(id)], p) <= kClear) return false;
     }
     return true;
   }
@@ -89,8 +72,7 @@ class PillarLookup {
   double cell_;
   std::int64_t nx_ = 1;
   std::int64_t ny_ = 1;
-  std::vector<std::int32_t> start_;
-  std::vector<std::int32_t> ids_;
+  sim::CellGrid grid_;  // each cell's pillars (by their reach-expanded boxes)
 };
 
 double PeakRssMib() {

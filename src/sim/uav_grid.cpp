@@ -24,10 +24,8 @@ double Seconds(Clock::time_point from, Clock::time_point to) { return std::chron
 UavGrid::UavGrid(const World& world, int threads)
     : world_(world),
       budget_(std::max(kMinUavCells, kUavCellsPerUav * static_cast<std::int64_t>(world.count))),
-      start_(static_cast<std::size_t>(budget_) + 1, 0),
-      ids_(static_cast<std::size_t>(world.count)),
-      cell_(static_cast<std::size_t>(world.count)),
       sweep_(static_cast<std::size_t>(threads)) {
+  grid_.Reserve(static_cast<std::size_t>(budget_), static_cast<std::size_t>(world.count));
   for (SweepThread& s : sweep_) s.touching.reserve(64);
 }
 
@@ -63,12 +61,13 @@ void UavGrid::Plan() {
     if (total <= static_cast<double>(budget_)) break;
     cell *= 1.1;
   }
+  std::int32_t dims[3];
+  double inv_cell[3];
   for (int a = 0; a < 3; ++a) {
-    dims_[a] = whole[a] ? 1 : static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell)));
+    dims[a] = whole[a] ? 1 : static_cast<std::int32_t>(std::max(1.0, std::ceil(size[a] / cell)));
+    inv_cell[a] = whole[a] ? 0.0 : 1.0 / cell;
   }
-  origin_ = swarm_lo_;
-  for (int a = 0; a < 3; ++a) inv_cell_[a] = whole[a] ? 0.0 : 1.0 / cell;
-  cells_ = static_cast<std::size_t>(dims_[0]) * static_cast<std::size_t>(dims_[1]) * static_cast<std::size_t>(dims_[2]);
+  frame_ = GridFrame(swarm_lo_, inv_cell, dims);
 }
 
 void UavGrid::Build(SwarmState& state, std::int64_t step) {
@@ -102,45 +101,19 @@ void UavGrid::Build(SwarmState& state, std::int64_t step) {
     swarm_hi_ = swarm_hi_ + Vec3{reach, reach, reach};
   }
   Plan();
-  // counting sort of UAV ids into row-major cells (ids ascending in a cell):
-  // counts, inclusive prefix sums (= ends), then a reverse scatter that leaves
-  // each cell's start behind
-  std::int32_t* start = start_.data();
-  const std::size_t cells = cells_;
-  std::fill(start, start + cells, 0);
-  const auto dx = static_cast<std::uint32_t>(dims_[0]);
-  const auto dy = static_cast<std::uint32_t>(dims_[1]);
-  auto cell_of = [&](std::size_t i) {
-    const auto cx = static_cast<std::uint32_t>(GridIndex(x[i], origin_.x, inv_cell_[0], dims_[0]));
-    const auto cy = static_cast<std::uint32_t>(GridIndex(y[i], origin_.y, inv_cell_[1], dims_[1]));
-    // a flat swarm's height is one cell: no z index to compute
-    const auto cz =
-        dims_[2] > 1 ? static_cast<std::uint32_t>(GridIndex(z[i], origin_.z, inv_cell_[2], dims_[2])) : 0u;
-    return (cz * dy + cy) * dx + cx;
-  };
-  std::uint32_t* cell = cell_.data();  // each UAV's cell, for the scatter
-  for (std::size_t i = 0; i < n; ++i) {
-    cell[i] = cell_of(i);
-    ++start[cell[i]];
-  }
-  std::int32_t sum = 0;
-  for (std::size_t c = 0; c < cells; ++c) {
-    sum += start[c];
-    start[c] = sum;
-  }
-  start[cells] = sum;
-  // the positions too, in cell order, for the pair sweep
+  // UAV ids sorted into row-major cells (ids ascending in a cell), and the
+  // positions too, in cell order, for the pair sweep
+  const GridFrame frame = frame_;  // (a copy: the stores cannot change it)
   double* sx = state.next_x.data();
   double* sy = state.next_y.data();
   double* sz = state.next_z.data();
-  std::int32_t* ids = ids_.data();
-  for (std::size_t i = n; i-- > 0;) {
-    const auto k = static_cast<std::size_t>(--start[cell[i]]);
-    ids[k] = static_cast<std::int32_t>(i);
-    sx[k] = x[i];
-    sy[k] = y[i];
-    sz[k] = z[i];
-  }
+  grid_.Sort(
+      frame.cells(), n, [&](std::size_t i) { return frame.CellOf(x[i], y[i], z[i]); },
+      [&](std::size_t k, std::size_t i) {
+        sx[k] = x[i];
+        sy[k] = y[i];
+        sz[k] = z[i];
+      });
   build_seconds_ += Seconds(t0, Clock::now());
 }
 
@@ -156,9 +129,9 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
   const double contact2 = 4.0 * radius * radius;
   // who will see another UAV (every UAV with detect_uavs; else fallen ones only)
   const bool see_uavs = world_.def.sensors.detect_uavs || state.failed_count > 0;
-  const std::int32_t dx = dims_[0];
-  const std::int32_t dy = dims_[1];
-  const std::int32_t dz = dims_[2];
+  const std::int32_t dx = frame_.dims(0);
+  const std::int32_t dy = frame_.dims(1);
+  const std::int32_t dz = frame_.dims(2);
   const std::int64_t rows = std::int64_t{dy} * dz;
   // threads only for a swarm worth it (the rows of an empty arena are cheap)
   const bool parallel = pool.ChunksFor(world_.count, ThreadPool::kMinPerThread) > 1;
@@ -169,8 +142,8 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
   pool.ForThreads(rows, parallel ? 1 : rows + 1, [&](std::int64_t first_row, std::int64_t last_row, int thread) {
     const auto t0 = Clock::now();
     SweepThread& s = sweep_[static_cast<std::size_t>(thread)];
-    const std::int32_t* ids = ids_.data();
-    const std::int32_t* start = start_.data();
+    const std::int32_t* ids = grid_.ids();
+    const std::int32_t* start = grid_.starts();
     // positions in cell order (Build): runs of cells are runs of memory
     const double* xs = state.next_x.data();
     const double* ys = state.next_y.data();

@@ -11,17 +11,10 @@
 #include "parallel.hpp"
 #include "sensing.hpp"
 #include "swarm_state.hpp"
+#include "triflock/sim/cell_grid.hpp"
 #include "triflock/sim/world.hpp"
 
 namespace triflock::sim {
-
-// cell index along one axis of a grid, clamped into it (monotone in v)
-inline std::int32_t GridIndex(double v, double origin, double inv_cell, std::int32_t dims) {
-  const double f = (v - origin) * inv_cell;
-  if (!(f >= 0.0)) return 0;
-  if (f >= static_cast<double>(dims - 1)) return dims - 1;
-  return static_cast<std::int32_t>(f);
-}
 
 class UavGrid {
  public:
@@ -57,16 +50,11 @@ class UavGrid {
   void Plan();
 
   const World& world_;
-  // dense over the swarm's bounding box, cells sorted row-major
-  Vec3 origin_;
-  double inv_cell_[3] = {1.0, 1.0, 1.0};  // 0 for an axis that is not divided
-  std::int32_t dims_[3] = {1, 1, 1};
+  // dense over the swarm's bounding box (inv_cell 0 for an axis that is not divided)
+  GridFrame frame_;
   std::int64_t budget_ = 0;               // most cells
-  std::size_t cells_ = 0;                 // cells now
   Vec3 swarm_lo_, swarm_hi_;              // m, bounding box of the positions
-  std::vector<std::int32_t> start_;       // budget + 1 (cells + 1 used)
-  std::vector<std::int32_t> ids_;         // UAV ids by cell
-  std::vector<std::uint32_t> cell_;       // the cell of each UAV (the build's scratch)
+  CellGrid grid_;                         // UAV ids by cell
   std::vector<SweepThread> sweep_;        // one per thread
   double build_seconds_ = 0.0;
 };
@@ -82,20 +70,20 @@ void UavGrid::ForNeighbours(const SwarmState& state, std::size_t i, double radiu
   const double py = y[i];
   const double pz = z[i];
   const double pad = radius * (1.0 + 1e-9) + 1e-9;
-  const std::int32_t x0 = GridIndex(px - pad, origin_.x, inv_cell_[0], dims_[0]);
-  const std::int32_t x1 = GridIndex(px + pad, origin_.x, inv_cell_[0], dims_[0]);
-  const std::int32_t y0 = GridIndex(py - pad, origin_.y, inv_cell_[1], dims_[1]);
-  const std::int32_t y1 = GridIndex(py + pad, origin_.y, inv_cell_[1], dims_[1]);
-  const std::int32_t z0 = GridIndex(pz - pad, origin_.z, inv_cell_[2], dims_[2]);
-  const std::int32_t z1 = GridIndex(pz + pad, origin_.z, inv_cell_[2], dims_[2]);
+  const std::int32_t x0 = frame_.Index(px - pad, 0);
+  const std::int32_t x1 = frame_.Index(px + pad, 0);
+  const std::int32_t y0 = frame_.Index(py - pad, 1);
+  const std::int32_t y1 = frame_.Index(py + pad, 1);
+  const std::int32_t z0 = frame_.Index(pz - pad, 2);
+  const std::int32_t z1 = frame_.Index(pz + pad, 2);
   const double r2 = radius * radius;
-  const std::int32_t* ids = ids_.data();
+  const std::int32_t* ids = grid_.ids();
+  const std::int32_t* start = grid_.starts();
   for (std::int32_t cz = z0; cz <= z1; ++cz) {
     for (std::int32_t cy = y0; cy <= y1; ++cy) {
-      const auto row = (static_cast<std::size_t>(cz) * static_cast<std::size_t>(dims_[1]) +
-                        static_cast<std::size_t>(cy)) * static_cast<std::size_t>(dims_[0]);
-      const std::int32_t s1 = start_[row + static_cast<std::size_t>(x1) + 1];
-      for (std::int32_t s = start_[row + static_cast<std::size_t>(x0)]; s < s1; ++s) {
+      const std::size_t row = frame_.Row(cz, cy);
+      const std::int32_t s1 = start[row + static_cast<std::size_t>(x1) + 1];
+      for (std::int32_t s = start[row + static_cast<std::size_t>(x0)]; s < s1; ++s) {
         const auto j = static_cast<std::size_t>(ids[s]);
         if (j == i) continue;
         const double ex = x[j] - px;

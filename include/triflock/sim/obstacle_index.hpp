@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "triflock/sim/cell_grid.hpp"
 #include "triflock/sim/config.hpp"
 
 namespace triflock::sim {
@@ -22,34 +23,17 @@ class ObstacleIndex {
 
   // Ids of (at least) every box within `reach` of p.
   std::span<const std::int32_t> Near(Vec3 p) const {
-    if (start_.empty()) return {};
-    const auto c = static_cast<std::size_t>(CellOf(p));
-    return {ids_.data() + start_[c], static_cast<std::size_t>(start_[c + 1] - start_[c])};
+    if (grid_.cell_count() == 0) return {};
+    return grid_.Cell(frame_.CellOf(p));
   }
   // the boxes, in the index's own order (ids of Near)
   const std::vector<Box>& boxes() const { return boxes_; }
-  std::size_t cell_count() const { return start_.empty() ? 0 : start_.size() - 1; }
+  std::size_t cell_count() const { return grid_.cell_count(); }
 
  private:
-  // cell index along one axis, clamped into the grid (monotone in v)
-  std::int32_t Index(double v, int axis) const {
-    const double f = (v - origin_[axis]) * inv_cell_;
-    if (!(f >= 0.0)) return 0;
-    if (f >= static_cast<double>(dims_[axis] - 1)) return dims_[axis] - 1;
-    return static_cast<std::int32_t>(f);
-  }
-  std::int64_t CellOf(Vec3 p) const {
-    // a flat arena's height is one cell: no z index to compute
-    const std::int64_t z = dims_[2] > 1 ? Index(p.z, 2) : 0;
-    return (z * dims_[1] + Index(p.y, 1)) * dims_[0] + Index(p.x, 0);
-  }
-
   std::vector<Box> boxes_;
-  Vec3 origin_;
-  double inv_cell_ = 1.0;
-  std::int32_t dims_[3] = {1, 1, 1};
-  std::vector<std::int32_t> start_;  // CSR offsets, one per cell plus one
-  std::vector<std::int32_t> ids_;
+  GridFrame frame_;  // over the arena, cells of the same size along every axis
+  CellGrid grid_;    // each cell's boxes
 };
 
 }  // namespace triflock::sim
