@@ -14,6 +14,8 @@
 #include "triflock/core/formation.hpp"
 #include "triflock/scenario/scenario.hpp"
 #include "triflock/scenario/shapes.hpp"
+#include "triflock/sim/cell_grid.hpp"
+#include "triflock/sim/geometry.hpp"
 
 namespace triflock::scenario::detail {
 
@@ -41,13 +43,8 @@ class PointGrid {
     cell_ = std::max({std::sqrt(wx * wy / n), std::max(wx, wy) / n, 1e-9});
     nx_ = Cells(wx);
     ny_ = Cells(wy);
-    start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
-    for (const Vec3& p : points) ++start_[CellOf(p) + 1];
-    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-    ids_.resize(points.size());
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t id = 0; id < points.size(); ++id)
-      ids_[fill[CellOf(points[id])]++] = static_cast<std::uint32_t>(id);
+    grid_.Sort(static_cast<std::size_t>(nx_ * ny_), points.size(),
+               [&](std::size_t id) { return static_cast<std::uint32_t>(CellOf(points[id])); });
   }
 
   // The smallest id of a point closer than `clearance` to the box, or -1.
@@ -65,25 +62,13 @@ class PointGrid {
     std::int64_t best = -1;
     const double limit = clearance * clearance;
     for (std::int64_t iy = iy0; iy <= iy1; ++iy) {
-      for (std::int64_t ix = ix0; ix <= ix1; ++ix) {
-        const auto cell = static_cast<std::size_t>(iy * nx_ + ix);
-        for (std::uint32_t k = start_[cell]; k < start_[cell + 1]; ++k) {
-          const std::uint32_t id = ids_[k];
-          if (best >= 0 && id >= best) continue;
-          if (DistanceSquared(points_[id], box) < limit) best = id;
-        }
+      const auto row = static_cast<std::size_t>(iy * nx_);
+      for (const std::int32_t id : grid_.Cells(row + static_cast<std::size_t>(ix0), row + static_cast<std::size_t>(ix1))) {
+        if (best >= 0 && id >= best) continue;
+        if (sim::DistanceSquaredToBox(box, points_[static_cast<std::size_t>(id)]) < limit) best = id;
       }
     }
     return best;
-  }
-
-  static double DistanceSquared(Vec3 p, const sim::Box& box) {
-    double sum = 0;
-    for (int axis = 0; axis < 3; ++axis) {
-      const double gap = std::max({box.min[axis] - p[axis], p[axis] - box.max[axis], 0.0});
-      sum += gap * gap;
-    }
-    return sum;
   }
 
  private:
@@ -106,8 +91,7 @@ class PointGrid {
   double x0_ = 0, x1_ = 0, y0_ = 0, y1_ = 0;
   double cell_ = 1;
   std::int64_t nx_ = 0, ny_ = 0;
-  std::vector<std::uint32_t> start_;
-  std::vector<std::uint32_t> ids_;
+  sim::CellGrid grid_;
 };
 
 // Every start and goal, with where it came from.

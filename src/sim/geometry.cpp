@@ -150,8 +150,7 @@ void SenseSphere(Vec3 c, double radius, Vec3 p, double cos_half, double sin_half
 }
 
 double DistanceToBox(const Box& box, Vec3 p) {
-  const Vec3 g = BoxGaps(box, p);
-  return std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+  return std::sqrt(DistanceSquaredToBox(box, p));
 }
 
 bool Contains(const Box& box, Vec3 p) {

@@ -44,6 +44,11 @@ void SenseBox(const Box& box, Vec3 p, double tan_half, double range, double best
 // rounding) is not computed, since ConeToSphere finds nothing there.
 void SenseSphere(Vec3 c, double radius, Vec3 p, double cos_half, double sin_half, double best[core::kDirCount]);
 
+// Squared distance from p to the box (0 inside).
+inline double DistanceSquaredToBox(const Box& box, Vec3 p) {
+  const Vec3 g = BoxGaps(box, p);
+  return g.x * g.x + g.y * g.y + g.z * g.z;
+}
 // Distance from p to the box (0 inside) and to the nearest arena face (negative outside).
 double DistanceToBox(const Box& box, Vec3 p);
 inline double DistanceToArenaFaces(const ArenaDef& arena, Vec3 p) {
