@@ -13,6 +13,7 @@
 #include "triflock/sim/random.hpp"
 #include "triflock/sim/simulation.hpp"
 #include "triflock/sim/world.hpp"
+#include "sim/obstacle_index.hpp"  // an internal of the simulator, measured here
 
 namespace {
 

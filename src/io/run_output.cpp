@@ -359,7 +359,7 @@ nlohmann::ordered_json RunRecorder::ReportData(const sim::Simulation& sim,
   nlohmann::ordered_json modes = nlohmann::ordered_json::array();
   for (int k = 0; k < core::kModeCount; ++k) modes.push_back(core::ModeName(static_cast<core::Mode>(k)));
   data["modes"] = std::move(modes);
-  data["directions"] = {"front", "back", "left", "right", "top", "bottom"};
+  data["directions"] = core::kDirNames;  // the sensors, in core::Dir order
   data["frames"] = {{"count", frame_t_.size()},
                     {"stride", stride_},
                     {"t", frame_t_},

@@ -268,6 +268,88 @@ int LatticeRows(int n) {
   return rows;
 }
 
+// The sections along x: `kind` once or twice (always twice with waypoints
+// between them), or two or three distinct kinds for a mix.
+std::vector<WorldKind> DrawSections(Rng& rng, WorldKind kind, bool waypoints) {
+  std::vector<WorldKind> sections;
+  if (kind == WorldKind::kMix) {
+    std::vector<WorldKind> pool(std::begin(kAllWorldKinds), std::end(kAllWorldKinds) - 1);
+    const int k = 2 + rng.Int(2);
+    for (int s = 0; s < k; ++s) {
+      const int pick = rng.Int(static_cast<int>(pool.size()));
+      sections.push_back(pool[static_cast<std::size_t>(pick)]);
+      pool.erase(pool.begin() + pick);
+    }
+  } else {
+    sections.assign(waypoints || rng.Chance(0.3) ? 2 : 1, kind);
+  }
+  return sections;
+}
+
+double Manhattan(Vec3 a, Vec3 c) { return std::abs(a.x - c.x) + std::abs(a.y - c.y) + std::abs(a.z - c.z); }
+
+// swarm.starts: the leader at `leader`, the others in distinct cells of a 1 m
+// grid behind it, jittered by up to 0.2 m. Returns the time the followers need
+// to assemble on their slots (s).
+double WriteScatteredStarts(Rng& rng, int n, double start_depth, const Frame& f, Vec3 leader,
+                            const std::vector<Vec3>& slots, std::string& b) {
+  double assembly = 0;
+  const int cx = static_cast<int>(start_depth), cy = static_cast<int>(2 * f.W - 1);
+  std::vector<int> cells(static_cast<std::size_t>(cx * cy));
+  for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = static_cast<int>(c);
+  b += "  starts:\n";
+  b += fmt::format("    - {}\n", P3(leader));
+  for (int u = 1; u < n; ++u) {
+    const int pick = u - 1 + rng.Int(static_cast<int>(cells.size()) - (u - 1));
+    std::swap(cells[static_cast<std::size_t>(u - 1)], cells[static_cast<std::size_t>(pick)]);
+    const int c = cells[static_cast<std::size_t>(u - 1)];
+    const Vec3 p{R1(-1.0 - (c / cy) + rng.Uniform(-0.2, 0.2)), R1(-f.W + 1 + (c % cy) + rng.Uniform(-0.2, 0.2)),
+                 R1(std::clamp(leader.z + rng.Uniform(-0.4, 0.4), 0.5, f.H - 0.5))};
+    b += fmt::format("    - {}\n", P3(p));
+    const Vec3 slot{leader.x + slots[static_cast<std::size_t>(u)].x, leader.y + slots[static_cast<std::size_t>(u)].y,
+                    leader.z};
+    assembly = std::max(assembly, 2.0 * Manhattan(p, slot) / kSpeed + 2.0);
+  }
+  return assembly;
+}
+
+// mission.individual: a few UAVs fly on to their own goals beyond the team
+// goal, at least 0.6 m apart. Returns the longest such flight's time (s).
+double WriteIndividualGoals(Rng& rng, int n, Vec3 goal, const Frame& f, const std::vector<Vec3>& slots,
+                            std::string& b) {
+  double longest = 0;
+  // a few UAVs fly on to their own goals beyond the team goal, at least 0.6 m apart
+  const int k = 1 + rng.Int(std::min(n, 4));
+  std::vector<int> uavs(static_cast<std::size_t>(n));
+  for (int u = 0; u < n; ++u) uavs[static_cast<std::size_t>(u)] = u;
+  std::vector<std::pair<int, Vec3>> goals;
+  for (int g = 0; g < k; ++g) {
+    const int pick = g + rng.Int(n - g);
+    std::swap(uavs[static_cast<std::size_t>(g)], uavs[static_cast<std::size_t>(pick)]);
+    for (int tries = 0; tries < 30; ++tries) {
+      const Vec3 p{R1(rng.Uniform(goal.x + 1.0, goal.x + 2.5)), R1(rng.Uniform(-f.W + 0.5, f.W - 0.5)),
+                   R1(rng.Uniform(0.5, f.H - 0.5))};
+      bool close = false;
+      for (const auto& o : goals) {
+        const double dx = o.second.x - p.x, dy = o.second.y - p.y, dz = o.second.z - p.z;
+        close = close || dx * dx + dy * dy + dz * dz < 0.36;
+      }
+      if (close) continue;
+      goals.emplace_back(uavs[static_cast<std::size_t>(g)], p);
+      const auto u = static_cast<std::size_t>(uavs[static_cast<std::size_t>(g)]);
+      const Vec3 slot{goal.x + slots[u].x, goal.y + slots[u].y, goal.z + slots[u].z};
+      longest = std::max(longest, 2.0 * Manhattan(slot, p) / kSpeed);
+      break;
+    }
+  }
+  std::sort(goals.begin(), goals.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
+  if (!goals.empty()) {
+    b += "  individual:\n";
+    for (const auto& g : goals) b += fmt::format("    - {{ uav: {}, goal: {} }}\n", g.first, P3(g.second));
+  }
+  return longest;
+}
+
 struct Draft {
   std::string head;       // everything before sim:
   std::string body;       // everything after sim:
@@ -283,20 +365,8 @@ Draft DrawWorld(const std::string& name, int n, WorldKind kind, std::uint64_t dr
   const double depth = (rows - 1) * kSpacing * std::cos(half_angle);
   const double half_width = (rows - 1) * kSpacing * std::sin(half_angle);
 
-  // the sections
-  std::vector<WorldKind> sections;
   const bool waypoints = rng.Chance(0.3);
-  if (kind == WorldKind::kMix) {
-    std::vector<WorldKind> pool(std::begin(kAllWorldKinds), std::end(kAllWorldKinds) - 1);
-    const int k = 2 + rng.Int(2);
-    for (int s = 0; s < k; ++s) {
-      const int pick = rng.Int(static_cast<int>(pool.size()));
-      sections.push_back(pool[static_cast<std::size_t>(pick)]);
-      pool.erase(pool.begin() + pick);
-    }
-  } else {
-    sections.assign(waypoints || rng.Chance(0.3) ? 2 : 1, kind);
-  }
+  const std::vector<WorldKind> sections = DrawSections(rng, kind, waypoints);
   const bool tall = std::any_of(sections.begin(), sections.end(), [](WorldKind k) {
     return k == WorldKind::kSlabs || k == WorldKind::kCeilings;
   });
@@ -356,28 +426,8 @@ Draft DrawWorld(const std::string& name, int n, WorldKind kind, std::uint64_t dr
   lattice.spacing = kSpacing;
   lattice.half_angle_deg = kHalfAngle;
   const std::vector<Vec3> slots = sim::FormationSlots(lattice);
-  auto manhattan = [](Vec3 a, Vec3 c) { return std::abs(a.x - c.x) + std::abs(a.y - c.y) + std::abs(a.z - c.z); };
 
-  std::vector<Vec3> starts;
-  if (scattered) {
-    // distinct cells of a 1 m grid behind the leader, jittered by up to 0.2 m
-    const int cx = static_cast<int>(start_depth), cy = static_cast<int>(2 * f.W - 1);
-    std::vector<int> cells(static_cast<std::size_t>(cx * cy));
-    for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = static_cast<int>(c);
-    b += "  starts:\n";
-    b += fmt::format("    - {}\n", P3(leader));
-    for (int u = 1; u < n; ++u) {
-      const int pick = u - 1 + rng.Int(static_cast<int>(cells.size()) - (u - 1));
-      std::swap(cells[static_cast<std::size_t>(u - 1)], cells[static_cast<std::size_t>(pick)]);
-      const int c = cells[static_cast<std::size_t>(u - 1)];
-      const Vec3 p{R1(-1.0 - (c / cy) + rng.Uniform(-0.2, 0.2)), R1(-f.W + 1 + (c % cy) + rng.Uniform(-0.2, 0.2)),
-                   R1(std::clamp(z0 + rng.Uniform(-0.4, 0.4), 0.5, f.H - 0.5))};
-      b += fmt::format("    - {}\n", P3(p));
-      const Vec3 slot{leader.x + slots[static_cast<std::size_t>(u)].x, leader.y + slots[static_cast<std::size_t>(u)].y,
-                      leader.z};
-      d.extra_time = std::max(d.extra_time, 2.0 * manhattan(p, slot) / kSpeed + 2.0);
-    }
-  }
+  if (scattered) d.extra_time = WriteScatteredStarts(rng, n, start_depth, f, leader, slots, b);
 
   b += "mission:\n";
   if (wps.empty()) {
@@ -387,37 +437,7 @@ Draft DrawWorld(const std::string& name, int n, WorldKind kind, std::uint64_t dr
     for (const Vec3& w : wps) b += fmt::format("    - {}\n", P3(w));
     b += fmt::format("    - {}\n", P3(goal));
   }
-  if (individual) {
-    // a few UAVs fly on to their own goals beyond the team goal, at least 0.6 m apart
-    const int k = 1 + rng.Int(std::min(n, 4));
-    std::vector<int> uavs(static_cast<std::size_t>(n));
-    for (int u = 0; u < n; ++u) uavs[static_cast<std::size_t>(u)] = u;
-    std::vector<std::pair<int, Vec3>> goals;
-    for (int g = 0; g < k; ++g) {
-      const int pick = g + rng.Int(n - g);
-      std::swap(uavs[static_cast<std::size_t>(g)], uavs[static_cast<std::size_t>(pick)]);
-      for (int tries = 0; tries < 30; ++tries) {
-        const Vec3 p{R1(rng.Uniform(goal.x + 1.0, goal.x + 2.5)), R1(rng.Uniform(-f.W + 0.5, f.W - 0.5)),
-                     R1(rng.Uniform(0.5, f.H - 0.5))};
-        bool close = false;
-        for (const auto& o : goals) {
-          const double dx = o.second.x - p.x, dy = o.second.y - p.y, dz = o.second.z - p.z;
-          close = close || dx * dx + dy * dy + dz * dz < 0.36;
-        }
-        if (close) continue;
-        goals.emplace_back(uavs[static_cast<std::size_t>(g)], p);
-        const auto u = static_cast<std::size_t>(uavs[static_cast<std::size_t>(g)]);
-        const Vec3 slot{goal.x + slots[u].x, goal.y + slots[u].y, goal.z + slots[u].z};
-        d.extra_time = std::max(d.extra_time, 2.0 * manhattan(slot, p) / kSpeed);
-        break;
-      }
-    }
-    std::sort(goals.begin(), goals.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
-    if (!goals.empty()) {
-      b += "  individual:\n";
-      for (const auto& g : goals) b += fmt::format("    - {{ uav: {}, goal: {} }}\n", g.first, P3(g.second));
-    }
-  }
+  if (individual) d.extra_time = std::max(d.extra_time, WriteIndividualGoals(rng, n, goal, f, slots, b));
   if (!obstacles.empty()) {
     b += "obstacles:\n";
     for (const std::string& o : obstacles) b += fmt::format("  - {}\n", o);

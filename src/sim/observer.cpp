@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "obstacle_index.hpp"
 #include "triflock/sim/geometry.hpp"
 
 namespace triflock::sim {
@@ -134,7 +135,7 @@ void Observer::ObserveBlock(const SwarmState& state, SensingHints& hints, std::s
   const double range = world_.def.sensors.range;
   const double box_range2 = range * range * (1.0 + 1e-9);  // SenseBox's test
   const double radius2_margin = radius * radius * (1.0 + 1e-6);  // beyond it, sqrt(d2) >= radius
-  const Box* boxes = world_.obstacles.boxes().data();
+  const Box* boxes = world_.obstacles->boxes().data();
   const double* x = state.x.data();
   const double* y = state.y.data();
   const double* z = state.z.data();
@@ -149,7 +150,7 @@ void Observer::ObserveBlock(const SwarmState& state, SensingHints& hints, std::s
     const double faces = DistanceToArenaFaces(world_.def.arena, p);
     double box_d2 = std::numeric_limits<double>::infinity();
     std::uint8_t near = faces <= range ? kNearFace : 0;
-    for (std::int32_t id : world_.obstacles.Near(p)) {
+    for (std::int32_t id : world_.obstacles->Near(p)) {
       const Vec3 g = BoxGaps(boxes[static_cast<std::size_t>(id)], p);
       box_d2 = std::min(box_d2, g.x * g.x + g.y * g.y + g.z * g.z);
     }

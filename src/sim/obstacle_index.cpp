@@ -1,4 +1,4 @@
-#include "triflock/sim/obstacle_index.hpp"
+#include "obstacle_index.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "triflock/sim/random.hpp"
+#include "obstacle_index.hpp"
 #include "triflock/sim/geometry.hpp"
 #include "uav_grid.hpp"
 
@@ -41,7 +42,7 @@ void Sensing::Sense(const SwarmState& state, const UavGrid& grid, const SensingH
   const double range = world_.def.sensors.range;
   const double radius = world_.def.uav.radius;
   const bool see_uavs = world_.def.sensors.detect_uavs;
-  const Box* boxes = world_.obstacles.boxes().data();
+  const Box* boxes = world_.obstacles->boxes().data();
   const double* x = state.x.data();
   const double* y = state.y.data();
   const double* z = state.z.data();
@@ -55,7 +56,7 @@ void Sensing::Sense(const SwarmState& state, const UavGrid& grid, const SensingH
       for (double& b : best) b = std::numeric_limits<double>::infinity();
     }
     if (near & kNearBox) {
-      for (std::int32_t id : world_.obstacles.Near(p)) {
+      for (std::int32_t id : world_.obstacles->Near(p)) {
         SenseBox(boxes[static_cast<std::size_t>(id)], p, world_.tan_half, range, best);
       }
     }

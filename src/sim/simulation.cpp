@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "observer.hpp"
+#include "obstacle_index.hpp"
 #include "parallel.hpp"
 #include "radio.hpp"
 #include "sensing.hpp"
@@ -172,8 +173,8 @@ void Simulation::StartFailures() {
     // rest on the highest box top under the UAV, or the floor
     const double x = st.x[i], y = st.y[i], z = st.z[i];
     double rest = world_.def.arena.min.z;
-    for (std::int32_t id : world_.obstacles.Near({x, y, z})) {
-      const Box& b = world_.obstacles.boxes()[static_cast<std::size_t>(id)];
+    for (std::int32_t id : world_.obstacles->Near({x, y, z})) {
+      const Box& b = world_.obstacles->boxes()[static_cast<std::size_t>(id)];
       if (x >= b.min.x && x <= b.max.x && y >= b.min.y && y <= b.max.y && b.max.z <= z) rest = std::max(rest, b.max.z);
     }
     st.landing_z[i] = std::min(z, rest + world_.def.uav.radius);

@@ -6,6 +6,7 @@
 
 #include "triflock/core/assert.hpp"
 #include "triflock/core/rules.hpp"
+#include "obstacle_index.hpp"
 
 namespace triflock::sim {
 
@@ -65,7 +66,7 @@ void FinishWorld(World& w) {
   w.latency_steps = std::max<std::int32_t>(
       1, static_cast<std::int32_t>(std::ceil(def.comms.latency / def.sim.dt - 1e-9)));
   w.uav_cell_m = std::max(def.sensors.range + def.uav.radius, def.swarm.spacing);
-  w.obstacles = ObstacleIndex(def.obstacles, def.arena, def.sensors.range + def.uav.radius);
+  w.obstacles = std::make_shared<const ObstacleIndex>(def.obstacles, def.arena, def.sensors.range + def.uav.radius);
 
   // the parameters every UAV shares: the controller's own rules (core/rules.hpp)
   const core::ScenarioValues rules = RulesValues(def);

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "triflock/sim/geometry.hpp"
-#include "triflock/sim/obstacle_index.hpp"
+#include "sim/obstacle_index.hpp"
 
 namespace triflock::sim {
 namespace {

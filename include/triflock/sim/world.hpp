@@ -8,14 +8,16 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "triflock/core/controller.hpp"
 #include "triflock/sim/config.hpp"
-#include "triflock/sim/obstacle_index.hpp"
 
 namespace triflock::sim {
+
+class ObstacleIndex;  // the simulator's spatial index of the boxes (src/sim/obstacle_index.hpp)
 
 // Move-only: the parameters handed to the controllers point into `waypoints`,
 // `plan_links` and `plan_slots`.
@@ -43,7 +45,7 @@ struct World {
   std::vector<std::int32_t> plan_first_follower;  // lowest entry that follows entry k, -1 for none
   std::vector<Vec3> starts;                     // m, start of each UAV (one team); empty: team_start + slot
   std::vector<Vec3> team_start;                 // m, per team: its leader's start (group worlds)
-  ObstacleIndex obstacles;
+  std::shared_ptr<const ObstacleIndex> obstacles;  // the boxes (def.obstacles) indexed for the sensors
   struct Failure {
     std::int64_t step;   // the first step the UAV no longer flies
     std::int32_t uav;
