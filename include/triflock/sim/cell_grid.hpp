@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "triflock/core/assert.hpp"
 #include "triflock/sim/config.hpp"
 
 namespace triflock::sim {
@@ -95,6 +96,7 @@ class CellGrid {
   std::span<const std::int32_t> Cell(std::size_t c) const { return Cells(c, c); }
   // the ids of cells first .. last (inclusive), cell by cell
   std::span<const std::int32_t> Cells(std::size_t first, std::size_t last) const {
+    TRIFLOCK_ASSERT(first <= last && last + 1 < start_.size());
     return {ids_.data() + start_[first], static_cast<std::size_t>(start_[last + 1] - start_[first])};
   }
   // cell c's ids are ids()[starts()[c]] .. ids()[starts()[c + 1] - 1]

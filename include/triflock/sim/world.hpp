@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "triflock/core/assert.hpp"
 #include "triflock/core/controller.hpp"
 #include "triflock/sim/config.hpp"
 
@@ -85,11 +86,13 @@ struct World {
   }
   // the id of UAV i's team's first UAV (entry 0 of the plan)
   std::int32_t TeamFirst(std::int32_t i) const {
+    TRIFLOCK_ASSERT(i >= 0 && i < count);
     return team_leader[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])];
   }
   // UAV i's link of the plan, with its leader's id (-1: it leads its team)
   core::FormationLink Link(std::int32_t i) const {
     const std::int32_t first = TeamFirst(i);
+    TRIFLOCK_ASSERT(static_cast<std::size_t>(i - first) < plan_links.size());
     core::FormationLink link = plan_links[static_cast<std::size_t>(i - first)];
     if (link.leader >= 0) link.leader += first;
     return link;
