@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian packages named on the command line that are not installed yet (as root, or
+# through sudo; one apt-get update first). The other tools/ scripts call it with what they need.
+#   tools/install-packages.sh PACKAGE...
+set -euo pipefail
+missing=()
+for p in "$@"; do
+  if [ "$p" = npm ]; then
+    command -v npm >/dev/null 2>&1 || missing+=(nodejs npm)
+  else
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y "${missing[@]}"
+fi
