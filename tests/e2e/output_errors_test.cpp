@@ -34,16 +34,20 @@ void ExpectOneLine(const std::string& text) {
   EXPECT_EQ(text.find('\n'), text.size() - 1) << text;
 }
 
+// Makes `dir` read-only; false (and writable again) when this user can write into it anyway.
+bool MadeReadOnly(const fs::path& dir) {
+  if (::chmod(dir.c_str(), 0555) != 0) return false;
+  if (!std::ofstream(dir / "probe")) return true;
+  fs::remove(dir / "probe");
+  fs::permissions(dir, fs::perms::owner_all);
+  return false;
+}
+
 TEST(OutputErrors, ReadOnlyFolderExitsThreeAndLeavesNothing) {
   const fs::path dir = ScratchDir("read-only") / "run";
   fs::create_directories(dir);
-  ASSERT_EQ(::chmod(dir.c_str(), 0555), 0);
-  // root writes anyway: then there is nothing to test here (the ENOTDIR test below still runs)
-  if (std::ofstream(dir / "probe")) {
-    fs::remove(dir / "probe");
-    fs::permissions(dir, fs::perms::owner_all);
-    GTEST_SKIP() << "folder permissions are not enforced for this user (root)";
-  }
+  // root writes anyway: then there is nothing to test here (the ENOTDIR test still runs)
+  if (!MadeReadOnly(dir)) GTEST_SKIP() << "folder permissions are not enforced for this user (root)";
   Child child({"run", Scenario("free-space").string(), "-o", dir.string(), "-q"}, dir.parent_path() / "out");
   ASSERT_TRUE(child.Wait(std::chrono::seconds(60)));
   fs::permissions(dir, fs::perms::owner_all);
@@ -95,12 +99,8 @@ TEST(OutputErrors, PlotIntoAReadOnlyRunFolderExitsThree) {
   Child run({"run", Scenario("free-space").string(), "-o", dir.string(), "-q"}, dir.parent_path() / "run");
   ASSERT_TRUE(run.Wait(std::chrono::seconds(60)));
   ASSERT_EQ(run.exit_code(), 0) << run.stderr_text();
-  ASSERT_EQ(::chmod(dir.c_str(), 0555), 0);
-  if (std::ofstream(dir / "probe")) {
-    fs::remove(dir / "probe");
-    fs::permissions(dir, fs::perms::owner_all);
-    GTEST_SKIP() << "folder permissions are not enforced for this user (root)";
-  }
+  // root writes anyway: then there is nothing to test here (the ENOTDIR test still runs)
+  if (!MadeReadOnly(dir)) GTEST_SKIP() << "folder permissions are not enforced for this user (root)";
   Child plot({"plot", dir.string()}, dir.parent_path() / "plot");
   ASSERT_TRUE(plot.Wait(std::chrono::seconds(60)));
   fs::permissions(dir, fs::perms::owner_all);
