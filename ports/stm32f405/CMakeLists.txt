@@ -1,0 +1,41 @@
+# The STM32F405 port (docs/firmware.md): the controller core's own sources, unchanged, built for a
+# Cortex-M4F, and the smoke firmware that flies them under qemu. A separate CMake project,
+# configured with the cross toolchain:
+#   cmake -S ports/stm32f405 -B build-fw -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-cortex-m4f.cmake
+#   cmake --build build-fw
+# (tools/firmware.sh does this, checks the result and runs build-fw/smoke.elf under qemu).
+cmake_minimum_required(VERSION 3.25)
+project(triflock_stm32f405 LANGUAGES C CXX ASM)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  message(FATAL_ERROR "ports/stm32f405 builds for the target: configure with -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-cortex-m4f.cmake")
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# -Os, the size a flight build would ship; TRIFLOCK_ASSERTS follows the project's rule (on in
+# every build type but Release), so the smoke run checks the core's invariants on the target too
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE MinSizeRel CACHE STRING "" FORCE)
+endif()
+add_compile_definitions($<$<NOT:$<CONFIG:Release>>:TRIFLOCK_ASSERTS>)
+
+set(TRIFLOCK_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+set(TRIFLOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# --- the controller core: the same sources and flags as the host's triflock_core (CMakeLists.txt)
+file(GLOB TRIFLOCK_CORE_SOURCES CONFIGURE_DEPENDS ${TRIFLOCK_ROOT}/src/core/*.cpp)
+add_library(triflock_core STATIC ${TRIFLOCK_CORE_SOURCES})
+target_include_directories(triflock_core PUBLIC ${TRIFLOCK_ROOT}/include)
+target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
+
+# --- the smoke firmware
+add_executable(smoke smoke.cpp smoke_checks.cpp semihosting.cpp startup.S)
+target_link_libraries(smoke PRIVATE triflock_core m)
+target_compile_options(smoke PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${TRIFLOCK_WARNINGS}>)
+target_link_options(smoke PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld -Wl,-Map=$<TARGET_FILE_DIR:smoke>/smoke.map
+                    -Wl,--print-memory-usage)
+set_target_properties(smoke PROPERTIES SUFFIX .elf LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld
+                      # the C driver links libgcc and newlib, no libstdc++ (cmake/toolchain-cortex-m4f.cmake)
+                      LINKER_LANGUAGE C)

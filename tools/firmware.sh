@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The controller core on its target (docs/firmware.md): builds ports/stm32f405 with the Cortex-M4F
+# cross toolchain (cmake/toolchain-cortex-m4f.cmake) into build-fw/, prints the sizes of the
+# firmware and of the core's objects, checks that the core links no heap, C++ runtime or
+# exception support and keeps no globals, and flies the smoke firmware under qemu-system-arm
+# (netduinoplus2: an STM32F405), which must print "smoke: ok" and exit 0. Installs what it needs
+# (as root, or through sudo). Exits non-zero on any failure.
+#   tools/firmware.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# the C++ headers come without the 1.5 GB of libstdc++ builds (no libstdc++ is linked)
+PACKAGES=(cmake make gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev
+          qemu-system-arm)
+tools/install-packages.sh --no-install-recommends "${PACKAGES[@]}"
+
+build=build-fw
+cmake -S ports/stm32f405 -B "$build" -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
+cmake --build "$build" -j "$(nproc)"
+
+elf=$build/smoke.elf
+core=$build/libtriflock_core.a
+echo "firmware: sizes (bytes)"
+arm-none-eabi-size "$elf"
+arm-none-eabi-size -t "$core"
+
+fail=0
+# no heap, no C++ runtime, no exceptions: nothing the core's objects call, nothing in the firmware
+forbidden='^(malloc|calloc|realloc|free|_sbrk|_Zn[wa].*|_Zd[la].*|__cxa_throw|__cxa_allocate_exception|__cxa_begin_catch|__cxa_rethrow|__cxa_guard_acquire|__gxx_personality_v0|_Unwind_.*|__cxa_atexit|atexit)$'
+core_calls=$(arm-none-eabi-nm -u "$core" | awk 'NF == 2 { print $2 }' | sort -u)
+if bad=$(grep -E "$forbidden" <<<"$core_calls"); then
+  echo "firmware: the core calls $(tr '\n' ' ' <<<"$bad")" >&2
+  fail=1
+fi
+if bad=$(arm-none-eabi-nm "$elf" | awk '{ print $NF }' | grep -E "$forbidden"); then
+  echo "firmware: the firmware links $(tr '\n' ' ' <<<"$bad")" >&2
+  fail=1
+fi
+# no RTTI, and no globals: the core's objects hold no typeinfo and no .data or .bss
+if arm-none-eabi-nm "$core" | awk '{ print $NF }' | grep -qE '^_ZT[IVS]'; then
+  echo "firmware: the core holds typeinfo or vtables" >&2
+  fail=1
+fi
+globals=$(arm-none-eabi-size -t "$core" | awk '/\(TOTALS\)/ { print $2 + $3 }')
+if [ "$globals" != 0 ]; then
+  echo "firmware: the core's objects hold $globals bytes of .data/.bss (globals)" >&2
+  fail=1
+fi
+echo "firmware: the core calls outside itself: $(grep -v '^_ZN8triflock' <<<"$core_calls" | tr '\n' ' ')"
+[ "$fail" -eq 0 ] || exit 1
+
+# the smoke flight on the target; semihosting carries its output and exit status
+log=$build/smoke.log
+status=0
+timeout 60 qemu-system-arm -M netduinoplus2 -nographic -semihosting-config enable=on,target=native \
+  -kernel "$elf" </dev/null >"$log" 2>&1 || status=$?
+cat "$log"
+if [ "$status" -ne 0 ] || ! grep -qx "smoke: ok" "$log"; then
+  echo "firmware: the smoke firmware failed under qemu (exit status $status)" >&2
+  exit 1
+fi
+echo "firmware: ok"
