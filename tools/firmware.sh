@@ -3,26 +3,24 @@
 # cross toolchain (cmake/toolchain-cortex-m4f.cmake) into build-fw/, prints the sizes of the
 # firmware and of the core's objects, checks that the core links no heap, C++ runtime or
 # exception support and keeps no globals, and flies the smoke firmware under qemu-system-arm
-# (netduinoplus2: an STM32F405), which must print "smoke: ok" and exit 0. Installs what it needs
+# (netduinoplus2: an STM32F405), which must print "smoke: ok" and exit 0, then flies the same
+# flight on the host (g++), whose outputs must be the target's bit for bit. Installs what it needs
 # (as root, or through sudo). Exits non-zero on any failure.
 #   tools/firmware.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # the C++ headers come without the 1.5 GB of libstdc++ builds (no libstdc++ is linked)
-PACKAGES=(cmake make gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev
+PACKAGES=(cmake make g++ gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev
           qemu-system-arm)
 tools/install-packages.sh --no-install-recommends "${PACKAGES[@]}"
 
 build=build-fw
 cmake -S ports/stm32f405 -B "$build" -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
-cmake --build "$build" -j "$(nproc)"
-
-elf=$build/smoke.elf
+# the core first: its checks report what it calls before a link could fail on it
+cmake --build "$build" -j "$(nproc)" --target triflock_core
 core=$build/libtriflock_core.a
-echo "firmware: sizes (bytes)"
-arm-none-eabi-size "$elf"
-arm-none-eabi-size -t "$core"
+elf=$build/smoke.elf
 
 fail=0
 # no heap, no C++ runtime, no exceptions: nothing the core's objects call, nothing in the firmware
@@ -30,10 +28,6 @@ forbidden='^(malloc|calloc|realloc|free|_sbrk|_Zn[wa].*|_Zd[la].*|__cxa_throw|__
 core_calls=$(arm-none-eabi-nm -u "$core" | awk 'NF == 2 { print $2 }' | sort -u)
 if bad=$(grep -E "$forbidden" <<<"$core_calls"); then
   echo "firmware: the core calls $(tr '\n' ' ' <<<"$bad")" >&2
-  fail=1
-fi
-if bad=$(arm-none-eabi-nm "$elf" | awk '{ print $NF }' | grep -E "$forbidden"); then
-  echo "firmware: the firmware links $(tr '\n' ' ' <<<"$bad")" >&2
   fail=1
 fi
 # no RTTI, and no globals: the core's objects hold no typeinfo and no .data or .bss
@@ -49,6 +43,15 @@ fi
 echo "firmware: the core calls outside itself: $(grep -v '^_ZN8triflock' <<<"$core_calls" | tr '\n' ' ')"
 [ "$fail" -eq 0 ] || exit 1
 
+cmake --build "$build" -j "$(nproc)"
+echo "firmware: sizes (bytes)"
+arm-none-eabi-size "$elf"
+arm-none-eabi-size -t "$core"
+if bad=$(arm-none-eabi-nm "$elf" | awk '{ print $NF }' | grep -E "$forbidden"); then
+  echo "firmware: the firmware links $(tr '\n' ' ' <<<"$bad")" >&2
+  exit 1
+fi
+
 # the smoke flight on the target; semihosting carries its output and exit status
 log=$build/smoke.log
 status=0
@@ -59,4 +62,17 @@ if [ "$status" -ne 0 ] || ! grep -qx "smoke: ok" "$log"; then
   echo "firmware: the smoke firmware failed under qemu (exit status $status)" >&2
   exit 1
 fi
+# the same flight on the host: the same outputs, bit for bit
+host=$build/host-smoke
+g++ -std=c++20 -O2 -ffp-contract=off -fno-math-errno -Iinclude -Iports/stm32f405 -o "$host" \
+  ports/stm32f405/host_smoke.cpp ports/stm32f405/smoke_checks.cpp src/core/*.cpp
+"$host" >"$build/host-smoke.log" || { cat "$build/host-smoke.log"; echo "firmware: the smoke flight failed on the host" >&2; exit 1; }
+target_digest=$(grep "digest of the outputs" "$log")
+host_digest=$(grep "digest of the outputs" "$build/host-smoke.log")
+if [ "$target_digest" != "$host_digest" ]; then
+  echo "firmware: the target's outputs differ from the host's:${target_digest#smoke:   digest of the outputs} on the target," \
+    "${host_digest#smoke:   digest of the outputs} on the host" >&2
+  exit 1
+fi
+echo "firmware: the host flies the same outputs (digest ${host_digest#smoke:   digest of the outputs })"
 echo "firmware: ok"
