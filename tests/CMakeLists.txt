@@ -7,6 +7,9 @@ target_link_libraries(triflock_tests PRIVATE triflock_io triflock_scenario trifl
                       GTest::gtest GTest::gtest_main)
 # the tests of internal pieces reach their private headers (src/io/number_format.hpp)
 target_include_directories(triflock_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# the firmware's smoke flight, flown on the host too (tests/core/firmware_smoke_test.cpp)
+target_sources(triflock_tests PRIVATE ${PROJECT_SOURCE_DIR}/ports/stm32f405/smoke_checks.cpp)
+target_include_directories(triflock_tests PRIVATE ${PROJECT_SOURCE_DIR}/ports/stm32f405)
 target_compile_definitions(triflock_tests PRIVATE
   TRIFLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRIFLOCK_BINARY="$<TARGET_FILE:triflock>")
