@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# the C++ headers come without the 1.5 GB of libstdc++ builds (no libstdc++ is linked)
+# only the C++ headers: no libstdc++ is linked, so its builds (1.5 GB, merely recommended) stay out
 PACKAGES=(cmake make g++ gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev
           qemu-system-arm)
 tools/install-packages.sh --no-install-recommends "${PACKAGES[@]}"
