@@ -1,4 +1,4 @@
-// triflock: the command line (SPEC section 6). Parses arguments and calls the
+// triflock: the command line (README, "The command line"). Parses arguments and calls the
 // library; nothing else lives here.
 //
 // Exit status (README, "Exit status"): 0 mission accomplished (or the command

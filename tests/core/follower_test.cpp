@@ -1,4 +1,4 @@
-// Followers (SPEC section 4): slot goals from the leader's messages, waiting
+// Followers (docs/algorithm.md §5): slot goals from the leader's messages, waiting
 // at the slot, boosting to catch up, and altitude layers in narrow passages.
 #include <gtest/gtest.h>
 

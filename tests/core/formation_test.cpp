@@ -1,4 +1,4 @@
-// Triangle geometry and the lattice leader-follower tree (SPEC section 4).
+// Triangle geometry and the lattice leader-follower tree (docs/algorithm.md §5).
 #include <gtest/gtest.h>
 
 #include <cmath>

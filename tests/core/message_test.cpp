@@ -1,5 +1,5 @@
 // The wire format of leader-to-follower messages, and when a controller sends
-// one (SPEC section 4: open loop, NULL while avoiding, relays).
+// one (docs/algorithm.md §5: open loop, NULL while avoiding, relays).
 #include <gtest/gtest.h>
 
 #include <cstring>

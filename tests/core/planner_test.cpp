@@ -1,4 +1,4 @@
-// The planner of SPEC section 3 through core::ControllerStep: grid making,
+// The planner of docs/algorithm.md §3 through core::ControllerStep: grid making,
 // the coordinate cost and its tie order, blocked directions, the obstacle
 // classes of EPBHA, and faulty readings.
 #include <gtest/gtest.h>

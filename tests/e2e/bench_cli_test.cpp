@@ -1,4 +1,4 @@
-// `triflock bench`: its last stdout line is one JSON object (SPEC section 6).
+// `triflock bench`: its last stdout line is one JSON object (README, "The command line").
 #include <gtest/gtest.h>
 
 #include <array>

@@ -1,5 +1,5 @@
 // End to end: the triflock command line flies every shipped scenario and the
-// run folder holds what SPEC section 6 promises.
+// run folder holds what the README promises.
 #include <sys/wait.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// EPBHA in the simulator (SPEC section 3.4): a single UAV gets round every
+// EPBHA in the simulator (docs/algorithm.md §4): a single UAV gets round every
 // obstacle class to a goal behind it, without touching anything, in bounded
 // time, and never livelocks; an unreachable goal ends at max_time.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Exact cone sensing (SPEC section 2): a sensor sees the nearest obstacle
+// Exact cone sensing (docs/algorithm.md §2): a sensor sees the nearest obstacle
 // point inside its cone of full apex angle fov (45 degrees: half angle 22.5).
 #include <gtest/gtest.h>
 

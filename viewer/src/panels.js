@@ -32,7 +32,7 @@ function flatten(object, prefix = '', out = []) {
   return out;
 }
 
-// SPEC section 6's order; keys it does not name follow, wall time last
+// the order the README lists them; keys it does not name follow, wall time last
 const METRIC_ORDER = [
   'success', 'uav_count', 'steps', 'sim_time_s', 'time_to_goal_s', 'completion_time_s', 'collisions',
   'min_separation_m', 'min_clearance_m', 'path_length_m', 'formation_error_m', 'messages', 'follower_wait_s',

@@ -1,5 +1,5 @@
 // The 3D replay: arena, floor grid, obstacles, UAVs (instanced), mode rings, links, trails and the
-// sensor cones of the selected UAV. World frame is z-up (SPEC §1), so the camera's up is +z.
+// sensor cones of the selected UAV. World frame is z-up (docs/scenario-format.md), so the camera's up is +z.
 import {
   AmbientLight,
   BoxGeometry,

@@ -1,4 +1,4 @@
-// The files of one run folder (SPEC section 6): trajectory.csv, metrics.json,
+// The files of one run folder (README, "What a run folder holds"): trajectory.csv, metrics.json,
 // events.jsonl, timeseries.csv, scenario.resolved.yaml and report.html.
 //
 // Every file is written under a temporary name and renamed into place when it
@@ -57,7 +57,7 @@ class AtomicFile {
 // Writes `bytes` to `path` atomically.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
 
-// metrics.json content (SPEC section 6 names, plus triflock's extras).
+// metrics.json content (the README's names, plus triflock's extras).
 nlohmann::ordered_json MetricsJson(const sim::Metrics& metrics, double wall_time_s, bool interrupted);
 
 // A growable text buffer written to without zero-filling (the per-step files).

@@ -1,4 +1,4 @@
-// Scenario format 1 (SPEC section 5, docs/scenario-format.md): load a YAML
+// Scenario format 1 (docs/scenario-format.md): load a YAML
 // scenario into a sim::WorldDef, apply command-line overrides, validate it,
 // and write the fully resolved scenario back out.
 #pragma once

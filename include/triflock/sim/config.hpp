@@ -1,5 +1,5 @@
 // The resolved description of one flight: everything the simulator needs,
-// with the defaults of scenario format 1 (SPEC section 5) as in-class
+// with the defaults of scenario format 1 (docs/scenario-format.md) as in-class
 // initialisers. Produced by triflock::scenario, read by triflock::sim.
 #pragma once
 
