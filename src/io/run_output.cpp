@@ -157,7 +157,7 @@ nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bo
   j["faults"] = {{"uav_failures", m.uav_failures},
                  {"repairs", m.repairs},
                  {"readings_dropped", m.readings_dropped},
-                 {"nan_readings", m.sensor_faults}};
+                 {"nan_readings", m.nan_readings}};
   j["wall_time_s"] = wall_time_s;
   return j;
 }

@@ -274,7 +274,7 @@ Metrics Simulation::metrics() const {
   m.messages_sent = s.radio.sent();
   m.messages_delivered = s.radio.delivered();
   m.message_bytes = m.messages_sent * static_cast<std::int64_t>(core::kMessageBytes);
-  m.sensor_faults = controller_->FaultCount();
+  m.nan_readings = controller_->FaultCount();
   m.uav_failures = s.state.failed_count;
   m.readings_dropped = s.sensing.readings_dropped();
   return m;

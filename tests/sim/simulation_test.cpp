@@ -86,7 +86,7 @@ void ExpectSameMetrics(const Metrics& a, const Metrics& b) {
   EXPECT_EQ(a.follower_wait_max_s, b.follower_wait_max_s);
   EXPECT_EQ(a.passage_flow_uavs_per_s, b.passage_flow_uavs_per_s);
   EXPECT_EQ(a.passage_uavs, b.passage_uavs);
-  EXPECT_EQ(a.sensor_faults, b.sensor_faults);
+  EXPECT_EQ(a.nan_readings, b.nan_readings);
   EXPECT_EQ(a.goals_reached, b.goals_reached);
 }
 

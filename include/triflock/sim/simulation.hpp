@@ -70,7 +70,7 @@ struct Metrics {
   double follower_wait_max_s = 0.0;
   std::optional<double> passage_flow_uavs_per_s;  // UAVs per second through narrow passages
   std::int32_t passage_uavs = 0;                  // UAVs that flew through one
-  std::uint64_t sensor_faults = 0;      // NaN readings the controllers ignored
+  std::uint64_t nan_readings = 0;      // NaN readings the controllers ignored
   std::int32_t goals_reached = 0;
   std::int32_t uav_failures = 0;        // UAVs that failed in flight
   std::int32_t repairs = 0;             // re-attachments and promotions after failures
