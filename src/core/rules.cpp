@@ -7,8 +7,7 @@
 namespace triflock::core {
 
 namespace {
-// the least distance a move may leave to what a sensor sees
-double Clearance(const ScenarioValues& v) { return 1.5 * v.uav_radius_m; }
+double Clearance(const ScenarioValues& v) { return ClearanceFor(v.uav_radius_m); }
 // m, the lateral pitch of a lattice row (0: no rows)
 double RowPitch(const ScenarioValues& v) { return 2.0 * v.spacing_m * std::sin(v.half_angle_deg * kPi / 180.0); }
 }  // namespace

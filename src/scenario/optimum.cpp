@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "triflock/core/formation.hpp"
+#include "triflock/core/rules.hpp"
 #include "triflock/scenario/scenario.hpp"
 
 namespace triflock::scenario {
@@ -137,7 +138,7 @@ std::optional<double> ClearanceGrid::ShortestPath(sim::Vec3 from, sim::Vec3 to) 
   return static_cast<double>(*moves) * step_;
 }
 
-double ReferenceClearance(const sim::WorldDef& world) { return 1.5 * world.uav.radius; }
+double ReferenceClearance(const sim::WorldDef& world) { return core::ClearanceFor(world.uav.radius); }
 
 Reachability CheckReachability(const sim::WorldDef& world) {
   Reachability r;

@@ -30,6 +30,10 @@ struct ScenarioValues {
 // fields of one UAV, its team and its mission keep ControllerParams' defaults.
 ControllerParams DeriveControllerParams(const ScenarioValues& v);
 
+// m, the least distance a move may leave to what a sensor sees: 1.5 UAV radii
+// (ControllerParams::clearance_m; the reference paths of generated worlds keep it too).
+inline double ClearanceFor(double uav_radius_m) { return 1.5 * uav_radius_m; }
+
 // m, one altitude layer of a narrow passage: a whole number of lattice steps
 // of at least the clearance (0 when the formation has no rows).
 double LayerHeight(const ScenarioValues& v);

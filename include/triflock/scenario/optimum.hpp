@@ -52,7 +52,7 @@ class ClearanceGrid {
   std::vector<std::uint8_t> blocked_;
 };
 
-// The clearance a world's reference paths keep: 1.5 * uav.radius.
+// The clearance a world's reference paths keep: the controller's (core::ClearanceFor).
 double ReferenceClearance(const sim::WorldDef& world);
 
 struct Reachability {
