@@ -24,3 +24,7 @@ endif()
 # against the checked-in hashes (tools/golden.sh --refresh after an intended change of behaviour)
 add_test(NAME golden_hashes COMMAND ${PROJECT_SOURCE_DIR}/tools/golden.sh $<TARGET_FILE:triflock>)
 set_tests_properties(golden_hashes PROPERTIES TIMEOUT 600)
+# the same flights with the paper's memoryless rules (planner.memory_kib: 0, docs/algorithm.md §12)
+add_test(NAME golden_hashes_memoryless COMMAND ${PROJECT_SOURCE_DIR}/tools/golden.sh --set planner.memory_kib=0
+         --hashes ${PROJECT_SOURCE_DIR}/tests/golden/hashes-memoryless.txt $<TARGET_FILE:triflock>)
+set_tests_properties(golden_hashes_memoryless PROPERTIES TIMEOUT 600)

@@ -2,16 +2,27 @@
 # The golden determinism check (docs/architecture.md, "Determinism"): flies every shipped scenario
 # and every test flight at 1, 2 and 3 threads and compares the SHA-256 of trajectory.csv,
 # events.jsonl and metrics.json (without wall_time_s) with tests/golden/hashes.txt.
-#   tools/golden.sh [--refresh] [TRIFLOCK_BINARY]     (default binary: build/triflock)
+#   tools/golden.sh [--refresh] [--set KEY=VALUE]... [--hashes FILE] [TRIFLOCK_BINARY]
+# (default binary: build/triflock; --set is passed to every run; --hashes names the hash file, default
+# tests/golden/hashes.txt; tests/golden/hashes-memoryless.txt is checked with --set planner.memory_kib=0,
+# the paper's memoryless rules, docs/algorithm.md §12)
 # --refresh rewrites tests/golden/hashes.txt from the one-thread runs (after a change of behaviour
 # that is meant; commit it on its own and say why the flights moved). Exit 0 when every hash
 # matches, 1 with one line per mismatch otherwise.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 refresh=0
-if [ "${1:-}" = --refresh ]; then refresh=1; shift; fi
-bin=${1:-build/triflock}
 golden=tests/golden/hashes.txt
+sets=()
+while [ $# -gt 0 ]; do
+  case $1 in
+    --refresh) refresh=1; shift ;;
+    --set) sets+=(--set "$2"); shift 2 ;;
+    --hashes) golden=$2; shift 2 ;;
+    *) break ;;
+  esac
+done
+bin=${1:-build/triflock}
 [ -x "$bin" ] || { echo "golden: no triflock binary at $bin" >&2; exit 2; }
 work=$(mktemp -d /tmp/triflock-golden.XXXXXX)
 trap 'rm -rf "$work"' EXIT
@@ -31,7 +42,7 @@ for file in scenarios/*.yaml tests/data/flights/*.yaml; do
   for threads in 1 2 3; do
     out=$work/$name-t$threads
     rc=0
-    "$bin" run "$file" -o "$out" --quiet --threads "$threads" >/dev/null 2>"$work/stderr" || rc=$?
+    "$bin" run "$file" -o "$out" --quiet --threads "$threads" ${sets[@]+"${sets[@]}"} >/dev/null 2>"$work/stderr" || rc=$?
     if [ "$rc" -ne 0 ] && [ "$rc" -ne 1 ]; then
       echo "golden: $file --threads $threads exited $rc: $(head -1 "$work/stderr")"
       status=1
@@ -49,7 +60,7 @@ for file in scenarios/*.yaml tests/data/flights/*.yaml; do
 done
 
 if [ "$refresh" = 1 ]; then
-  { echo "# tools/golden.sh --refresh: SHA-256 of each flight's outputs (metrics.json without wall_time_s)"
+  { echo "# tools/golden.sh --refresh ${sets[*]:-}: SHA-256 of each flight's outputs (metrics.json without wall_time_s)"
     cat "$fresh"; } >"$golden"
   echo "golden: wrote $golden ($(wc -l <"$fresh") hashes)"
   exit $status

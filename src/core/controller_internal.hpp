@@ -316,6 +316,25 @@ inline void Boost(const ControllerParams& params, ControllerState* state, Vec3 a
 // The leader has been silent past the timeout: repair the tree (docs/algorithm.md §6).
 void Repair(const ControllerParams& params, ControllerState* state, double now);
 
+// ---------------------------------------------------------------- trail
+// The leader's trail (trail.cpp, docs/algorithm.md §12), in the UAV's ControllerWorkspace.
+inline constexpr double kTrailSpacingM = 0.5;  // a position closer than this to the newest is not recorded
+// a position closer than this to an older one cuts the loop between them; below
+// the 0.4 m two positions on either side of the thinnest wall are apart (0.1 m
+// plus the 0.15 m keep-out each side), so the cut never crosses a wall
+inline constexpr double kTrailLoopM = 0.3;
+inline constexpr std::int16_t kTrailWait = 10;  // blocked decisions on the trail before the slot rules take over
+inline constexpr double kTrailReachSpacings = 2.0;  // a trail whose nearest position is farther (in I_d) is lost
+
+Vec3 TrailPoint(const Trail& t, int k);
+void TrailClear(Trail* t);
+// Records a position the leader flew through (or commanded, free at its decision).
+void TrailRecord(Trail* t, Vec3 p);
+// A follower blocked on the way to its slot retraces the trail: true when the
+// trail decides this decision (*out), false when the slot rules decide.
+bool TrailStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
+               Vec3 at, Vec3 slot, Mode cls, Decision* out);
+
 // ---------------------------------------------------------------- messages
 inline Message MakeMessage(const ControllerParams& params, ControllerState* state, MessageKind kind, Vec3 at) {
   Message m;

@@ -59,6 +59,7 @@ void Repair(const ControllerParams& params, ControllerState* state, double now) 
   TRIFLOCK_ASSERT(next < 0 || (next - first >= 0 && next - first < params.count));
   ++state->repairs;
   ResetManeuver(state);
+  if (params.workspace) TrailClear(&params.workspace->trail);  // a new leader lays a new trail
   state->last_heard_s = now;
   state->leader_is_root = false;
   state->heard = false;

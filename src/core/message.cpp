@@ -68,6 +68,10 @@ InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, cons
     state->heard = true;
     state->leader_is_root = (m.flags & kFlagRoot) != 0;
     if (m.waypoint < params.waypoint_count) state->waypoint = m.waypoint;  // relayed mission progress
+    // every position the leader sends is a place it flew through, or commanded free: its trail
+    if (params.workspace) {
+      TrailRecord(&params.workspace->trail, {m.position[0], m.position[1], m.position[2]});
+    }
     if (m.kind == MessageKind::kDissolve) {
       if (!state->dissolved) {
         news.dissolve = true;

@@ -26,6 +26,12 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
 
   if (MaySettle(*state, is_slot) && SettleAtSlot(params, state, at, goal)) return Hover(Mode::kDone);
 
+  // planning with memory: a follower blocked on the way to its slot retraces its leader's trail
+  if (is_slot && params.workspace) {
+    Decision d;
+    if (TrailStep(params, state, plane, s, at, goal, cls, &d)) return d;
+  }
+
   // a fixed goal that the YZ search (x held) has not got closer to: search the XZ plane
   if (plane.n == 0 && (LeadsTeam(*state) || state->dissolved) && state->stall > kPlaneStall) {
     return StartPlaneFallback(state, at);

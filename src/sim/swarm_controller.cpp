@@ -9,6 +9,8 @@ void EpbhaSwarm::Init(const World& world) {
     world.FillParams(i, &params);
     core::ControllerInit(params, world.Start(i), &states_[static_cast<std::size_t>(i)]);
   }
+  workspaces_.clear();
+  if (world.def.planner.memory_kib > 0) workspaces_.resize(static_cast<std::size_t>(world.count));
 }
 
 void EpbhaSwarm::Step(const World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
@@ -18,6 +20,7 @@ void EpbhaSwarm::Step(const World& world, std::int32_t begin, std::int32_t end, 
   for (std::int32_t i = begin; i < end; ++i) {
     const auto k = static_cast<std::size_t>(i - begin);
     world.PatchParams(i, &params);
+    params.workspace = workspaces_.empty() ? nullptr : &workspaces_[static_cast<std::size_t>(i)];
     core::ControllerStep(params, &states_[static_cast<std::size_t>(i)], inputs[k], &outputs[k]);
   }
 }

@@ -252,6 +252,34 @@ TEST(Scenarios, DissolvedRelayTurnsBackFromALongWall) {
   EXPECT_GT(min_x, 5.0);  // never back round the arena behind the box at x 4..6
 }
 
+// Planning memory's trail (docs/algorithm.md §12): in each of these flights
+// followers met an obstacle the leader had already gone round or over; with
+// the paper's memoryless rules some of them never find the way (the mission
+// fails), with the default planning memory they retrace the leader's trail.
+void ExpectTheTrailBringsEveryoneThrough(const fs::path& scenario, int uavs, int memoryless_reached) {
+  const fs::path with = FreshDir(scenario.stem().string() + "-trail");
+  const Result r = RunCli("run " + scenario.string() + " -o " + with.string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  const auto m = ReadJson(with / "metrics.json");
+  EXPECT_EQ(m["goals_reached"].get<int>(), uavs);
+  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
+  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
+  const fs::path without = FreshDir(scenario.stem().string() + "-memoryless");
+  const Result r0 = RunCli("run " + scenario.string() + " -o " + without.string() +
+                           " --quiet --set planner.memory_kib=0");
+  EXPECT_EQ(r0.exit_code, 1);
+  EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), memoryless_reached);
+}
+
+TEST(Scenarios, DoubleCupFollowersRetraceTheLeadersTrail) {
+  ExpectTheTrailBringsEveryoneThrough(Scenario("double-cup"), 5, 3);
+}
+
+TEST(Scenarios, PartitionThenSlabFollowerRetracesTheLeadersTrail) {
+  ExpectTheTrailBringsEveryoneThrough(
+      fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "partition-then-slab.yaml", 3, 2);
+}
+
 // Two ceilings across a vertical shaft, their openings offset in x from the
 // goal straight above: the YZ search (x held) circles below the first one until
 // it falls back to an XZ search, which finds each opening.

@@ -102,16 +102,12 @@ TEST(GroupWorld, AFailedTeamLeaderIsReplacedFromItsOwnTeam) {
   EXPECT_LE(std::hypot(sim.x()[4] - 8.0, sim.y()[4] - 4.0), 0.11);
 }
 
-TEST(GroupWorld, AUavAsksTheHeapForAtMost425Bytes) {
-  // what lets a million UAVs fly in 400 MiB: world, simulator and controllers
-  // together ask the heap for about 419 bytes a UAV (an upper bound of what
-  // stays, as reserved pages are touched only when used: the bench world at
-  // N = 10^6 peaks at about 396 MiB). A new 8-byte array per UAV in any of
-  // them fails this.
+double HeapBytesPerUav(std::int32_t memory_kib) {
   io::BenchOptions o;
   o.uavs = 100000;     // large enough for the fixed costs (index cells, scratch) to be small
   o.obstacles = 1000;  // the pillars per UAV of the 10^6-UAV memory figure
-  const io::BenchWorldDef def = io::MakeBenchWorld(o);
+  io::BenchWorldDef def = io::MakeBenchWorld(o);
+  def.base.planner.memory_kib = memory_kib;
   std::int64_t bytes = 0;
   {
     triflock::testing::AllocationCounter counter;
@@ -119,9 +115,28 @@ TEST(GroupWorld, AUavAsksTheHeapForAtMost425Bytes) {
     const Simulation sim(world, 1);
     bytes = counter.bytes();
   }
-  const double per_uav = static_cast<double>(bytes) / static_cast<double>(o.uavs);
+  return static_cast<double>(bytes) / static_cast<double>(o.uavs);
+}
+
+TEST(GroupWorld, AUavAsksTheHeapForAtMost425Bytes) {
+  // what lets a million UAVs fly in 400 MiB with the paper's memoryless rules:
+  // world, simulator and controllers together ask the heap for about 419 bytes
+  // a UAV (an upper bound of what stays, as reserved pages are touched only
+  // when used: the bench world at N = 10^6 peaks at about 396 MiB). A new
+  // 8-byte array per UAV in any of them fails this.
+  const double per_uav = HeapBytesPerUav(0);
   EXPECT_LE(per_uav, 425.0);
   EXPECT_GE(per_uav, 300.0);  // the count sees the big arrays at all
+  RecordProperty("heap_bytes_per_uav", std::to_string(per_uav));
+}
+
+TEST(GroupWorld, PlanningMemoryAddsOneWorkspaceAUav) {
+  // with planning memory (the default) each UAV also has its workspace (the
+  // leader's trail): a million UAVs stay well within 1 GiB
+  const double per_uav = HeapBytesPerUav(8);
+  EXPECT_LE(per_uav, 425.0 + static_cast<double>(sizeof(core::ControllerWorkspace)) + 8.0);
+  EXPECT_GE(per_uav, 300.0 + static_cast<double>(sizeof(core::ControllerWorkspace)));
+  EXPECT_LE(per_uav * 1e6, 1024.0 * 1024 * 1024 * 0.85);
   RecordProperty("heap_bytes_per_uav", std::to_string(per_uav));
 }
 

@@ -55,6 +55,32 @@ struct SensorReadings {
                                kNoReading, kNoReading, kNoReading};
 };
 
+// The leader's trail (docs/algorithm.md §12): the positions a follower received
+// from the UAV it follows, places that UAV flew through, kept as a loop-free
+// path (a new position close to an older one cuts the loop between them) in a
+// bounded ring. Lives in the caller's ControllerWorkspace; positions are
+// stored in kTrailUnitM units relative to `anchor` (the first one recorded).
+inline constexpr int kTrailPoints = 64;
+inline constexpr double kTrailUnitM = 1.0 / 32.0;
+struct Trail {
+  float anchor[3] = {0, 0, 0};           // m, world frame
+  std::int16_t point[kTrailPoints][3] = {};  // kTrailUnitM units from the anchor; ring
+  std::uint16_t head = 0;                // ring slot of the next position
+  std::uint16_t count = 0;               // positions held, oldest first (at most kTrailPoints)
+  std::int16_t cursor = -1;              // while retracing: the position flown to (0 = oldest); -1: not
+  std::int16_t blocked = 0;              // decisions the way to the cursor has been blocked
+  float engaged_m = 0.0f;                // m, Manhattan distance to the slot when the retrace began
+  bool anchored = false;
+  bool retraced = false;                 // retraced to its end: not again until the leader lays more
+};
+
+// Memory the caller owns and hands to one UAV's controller (docs/algorithm.md
+// §12): what it needs beyond ControllerState. None (null): the paper's
+// memoryless rules, exactly.
+struct ControllerWorkspace {
+  Trail trail;
+};
+
 // Fixed parameters of one UAV's controller; the controller never mutates them.
 struct ControllerParams {
   std::int32_t id = 0;
@@ -92,6 +118,9 @@ struct ControllerParams {
   std::int32_t team_first = 0;           // id of the team's first UAV
   double heartbeat_s = 0.5;              // a leader's alive beacon when it has sent nothing else
   double failure_timeout_s = 3.0;        // silence after which a follower deems its leader failed
+  // planning with memory (docs/algorithm.md §12): this UAV's workspace, owned
+  // by the caller and written by the controller (null: memoryless)
+  ControllerWorkspace* workspace = nullptr;
 };
 
 // EPBHA maneuver in progress.

@@ -42,6 +42,7 @@ struct FormatVersion {};
 inline constexpr std::int64_t kMaxUavs = 10'000'000;
 inline constexpr std::int64_t kMaxForestPillars = 1'000'000;
 inline constexpr double kMaxSteps = 1e9;       // max_time / dt
+inline constexpr std::int64_t kMaxMemoryKib = 1024;  // planner.memory_kib
 // a message relays the team's waypoint index in a 16-bit field (core::Message::waypoint)
 inline constexpr std::size_t kMaxWaypoints =
     std::size_t{std::numeric_limits<decltype(core::Message::waypoint)>::max()} + 1;
@@ -73,6 +74,7 @@ template <class V> void Fields(V& v, sim::PlannerDef& p) {
   v("step", p.step, Positive{});
   v("weights", p.weights, Positive{});
   v("accuracy", p.accuracy, Positive{});
+  v("memory_kib", p.memory_kib, IntIn{0, kMaxMemoryKib});
 }
 
 template <class V> void Fields(V& v, sim::CommsDef& c) {

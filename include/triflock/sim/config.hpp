@@ -47,6 +47,7 @@ struct PlannerDef {
   double step = 0.1;                            // m, lattice step d
   std::array<double, 3> weights = {4, 2, 2};    // A, B, C
   double accuracy = 0.1;                        // m
+  std::int32_t memory_kib = 8;                  // planning memory (docs/algorithm.md §12); 0: the paper's memoryless rules
 };
 
 struct CommsDef {

@@ -39,6 +39,8 @@ class EpbhaSwarm final : public SwarmController {
 
  private:
   std::vector<core::ControllerState> states_;
+  // planning with memory (docs/algorithm.md §12): one workspace a UAV, empty when memoryless
+  std::vector<core::ControllerWorkspace> workspaces_;
 };
 
 std::unique_ptr<SwarmController> MakeEpbhaSwarm();

@@ -1,0 +1,202 @@
+// The leader's trail (docs/algorithm.md §12): a follower records the
+// positions its leader sends as a loop-free path and, when the way to its slot
+// is blocked, retraces that path instead of exploring on its own.
+#include "controller_internal.hpp"
+
+namespace triflock::core::detail {
+
+namespace {
+
+std::int32_t RoundToUnits(double metres) {
+  const double u = metres / kTrailUnitM;
+  return static_cast<std::int32_t>(u + (u >= 0.0 ? 0.5 : -0.5));
+}
+
+int Slot(const Trail& t, int k) {  // ring slot of the k-th position held (0 = oldest)
+  return (t.head + kTrailPoints - t.count + k) % kTrailPoints;
+}
+
+double Manhattan(Vec3 a, Vec3 b) { return Abs(a.x - b.x) + Abs(a.y - b.y) + Abs(a.z - b.z); }
+
+double Distance2(Vec3 a, Vec3 b) {
+  const Vec3 d = a - b;
+  return Dot(d, d);
+}
+
+// The axis move toward `to` that is free and goes furthest (an axis counts
+// while more than half a step of it is left).
+bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
+  double longest = 0.5 * params.step_m + kEps;
+  bool found = false;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double left = to[axis] - at[axis];
+    const Dir d = DirOf(axis, left > 0.0);
+    if (Abs(left) > longest && !Blocked(s, d)) {
+      longest = Abs(left);
+      *dir = d;
+      found = true;
+    }
+  }
+  return found;
+}
+
+// At the position, as near as this UAV's lattice comes: within half a step on
+// every axis, or within a step where the sensors block the last move (the
+// leader's lattice is offset from this UAV's, and the leader may have stood
+// nearer an obstacle than this UAV's clearance lets it).
+bool OnPoint(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 p) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const double left = p[axis] - at[axis];
+    if (Abs(left) <= 0.5 * params.step_m + kEps) continue;
+    if (Abs(left) < params.step_m + kEps && Blocked(s, DirOf(axis, left > 0.0))) continue;
+    return false;
+  }
+  return true;
+}
+
+// The position to retrace from: the nearest one whose main direction from
+// here the sensors do not see blocked (the nearest of all when every one is).
+std::int16_t Engage(const Trail& t, const Perception& s, Vec3 at) {
+  double best = 1e300;
+  std::int16_t pick = 0;
+  for (int k = 0; k + 1 < t.count; ++k) {
+    const Vec3 p = TrailPoint(t, k);
+    const Vec3 d = p - at;
+    int axis = 0;
+    for (int a = 1; a < 3; ++a) {
+      if (Abs(d[a]) > Abs(d[axis])) axis = a;
+    }
+    const double score = Dot(d, d) + (Blocked(s, DirOf(axis, d[axis] > 0.0)) ? 1e6 : 0.0);
+    if (score < best) {
+      best = score;
+      pick = static_cast<std::int16_t>(k);
+    }
+  }
+  return pick;
+}
+
+void Leave(ControllerState* state, Trail* t, Vec3 at) {
+  t->cursor = -1;
+  t->blocked = 0;
+  t->retraced = true;
+  // the memoryless rules go on from where the trail left this UAV
+  state->hold_z = at.z;
+  state->hold_x = at.x;
+  state->best_cost = 1e300;
+  state->stall = 0;
+  ResetManeuver(state);
+}
+
+}  // namespace
+
+Vec3 TrailPoint(const Trail& t, int k) {
+  TRIFLOCK_ASSERT(k >= 0 && k < t.count);
+  const std::int16_t* q = t.point[Slot(t, k)];
+  return {t.anchor[0] + q[0] * kTrailUnitM, t.anchor[1] + q[1] * kTrailUnitM, t.anchor[2] + q[2] * kTrailUnitM};
+}
+
+void TrailClear(Trail* t) {
+  t->count = 0;
+  t->head = 0;
+  t->cursor = -1;
+  t->blocked = 0;
+  t->anchored = false;
+  t->retraced = false;
+}
+
+void TrailRecord(Trail* t, Vec3 p) {
+  if (!t->anchored) {
+    t->anchor[0] = static_cast<float>(p.x);
+    t->anchor[1] = static_cast<float>(p.y);
+    t->anchor[2] = static_cast<float>(p.z);
+    t->anchored = true;
+  }
+  std::int32_t q[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    q[axis] = RoundToUnits(p[axis] - static_cast<double>(t->anchor[axis]));
+    if (q[axis] > 32767 || q[axis] < -32767) {  // beyond the anchor's reach: start over from here
+      TrailClear(t);
+      TrailRecord(t, p);
+      return;
+    }
+  }
+  if (t->count > 0 && Distance2(TrailPoint(*t, t->count - 1), p) < kTrailSpacingM * kTrailSpacingM) return;
+  // a loop: the leader came back close to where it was; the path between is cut
+  for (int k = 0; k + 1 < t->count; ++k) {
+    if (Distance2(TrailPoint(*t, k), p) < kTrailLoopM * kTrailLoopM) {
+      const int drop = t->count - (k + 1);
+      t->head = static_cast<std::uint16_t>((t->head + kTrailPoints - drop) % kTrailPoints);
+      t->count = static_cast<std::uint16_t>(k + 1);
+      if (t->cursor > k) t->cursor = static_cast<std::int16_t>(k);
+      break;
+    }
+  }
+  if (t->count == kTrailPoints) {  // full: the oldest is forgotten
+    --t->count;
+    if (t->cursor >= 0) t->cursor = static_cast<std::int16_t>(t->cursor > 0 ? t->cursor - 1 : 0);
+  }
+  std::int16_t* slot = t->point[t->head];
+  for (int axis = 0; axis < 3; ++axis) slot[axis] = static_cast<std::int16_t>(q[axis]);
+  t->head = static_cast<std::uint16_t>((t->head + 1) % kTrailPoints);
+  ++t->count;
+  t->retraced = false;
+}
+
+bool TrailStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
+               Vec3 at, Vec3 slot, Mode cls, Decision* out) {
+  Trail* t = &params.workspace->trail;
+  if (t->count < 2 || (t->cursor < 0 && t->retraced)) return false;
+  const Vec3 newest = TrailPoint(*t, t->count - 1);
+  Dir best = Dir::kFront;
+  Dir best_any = Dir::kFront;
+  bool any = false;
+  const bool free_to_slot = GreedyMove(params, plane, s, at, slot, &best, &any, &best_any) || !any;
+  const bool near_leader = WithinSpacing(params, at, newest);
+  if (t->cursor < 0) {
+    // the way to the slot has just been blocked (the slot rules would start a
+    // maneuver; one under way is left to finish) away from the leader's last places
+    if (near_leader || WithinSpacing(params, at, slot)) return false;
+    if (free_to_slot && state->maneuver == Maneuver::kNone) return false;
+    const std::int16_t from = Engage(*t, s, at);
+    // the trail has moved on beyond this UAV (the ring forgot where it passed
+    // near): this UAV has lost it and avoids on its own
+    if (Distance2(TrailPoint(*t, from), at) > kTrailReachSpacings * kTrailReachSpacings * params.spacing_m * params.spacing_m) {
+      return false;
+    }
+    ResetManeuver(state);
+    t->cursor = from;
+    t->blocked = 0;
+    t->engaged_m = static_cast<float>(Manhattan(at, slot));
+  }
+  // back beside the leader's last place, or past what blocked it, with the way
+  // to the slot free: the slot rules again
+  const double gained = t->engaged_m - Manhattan(at, slot);
+  if (free_to_slot && (near_leader || gained > params.spacing_m)) {
+    Leave(state, t, at);
+    return false;
+  }
+  while (OnPoint(params, s, at, TrailPoint(*t, t->cursor))) {
+    if (t->cursor + 1 >= t->count) {
+      Leave(state, t, at);
+      return false;
+    }
+    ++t->cursor;
+    t->blocked = 0;
+  }
+  Dir dir = Dir::kFront;
+  if (MoveToward(params, s, at, TrailPoint(*t, t->cursor), &dir)) {
+    t->blocked = 0;
+    *out = Move(dir, cls);
+    return true;
+  }
+  // blocked: another UAV on the trail moves on soon; what does not (a crowd,
+  // or an obstacle between this UAV and the position) is the slot rules' to avoid
+  if (++t->blocked > kTrailWait) {
+    Leave(state, t, at);
+    return false;
+  }
+  *out = Hover(AvoidClass(cls));
+  return true;
+}
+
+}  // namespace triflock::core::detail

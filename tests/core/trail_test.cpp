@@ -1,0 +1,120 @@
+// The leader's trail (docs/algorithm.md §12): what a follower records of the
+// positions its leader sends, and how it retraces them when its way is blocked.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controller_harness.hpp"
+
+namespace triflock::core::testing {
+namespace {
+
+Vec3 Point(const Trail& t, int k) {  // k = 0: the oldest held
+  const std::int16_t* q = t.point[(t.head + kTrailPoints - t.count + k) % kTrailPoints];
+  return {t.anchor[0] + q[0] * kTrailUnitM, t.anchor[1] + q[1] * kTrailUnitM, t.anchor[2] + q[2] * kTrailUnitM};
+}
+
+struct TrailFollower {
+  ControllerWorkspace workspace;
+  Uav uav;
+  std::uint32_t sequence = 1;
+  explicit TrailFollower(Vec3 start = {0, 0, 1}, Vec3 slot = {-0.5, 0.5, 0})
+      : uav(Uav::Follower(1, 0, start, slot)) {
+    uav.params().workspace = &workspace;
+  }
+  ControllerOutput Hear(Vec3 leader, const SensorReadings& sensors = {}) {
+    return uav.Tick(sensors, {PositionMessage(0, sequence++, leader)});
+  }
+  const Trail& trail() const { return workspace.trail; }
+};
+
+TEST(Trail, RecordsTheLeadersPositionsHalfAMetreApart) {
+  TrailFollower f({-5, 0, 1});
+  for (int i = 0; i <= 30; ++i) f.Hear({0.1 * i, 0, 1});  // 3 m along x, a position every 0.1 m
+  ASSERT_EQ(f.trail().count, 7);                         // 0, 0.5, ..., 3.0
+  for (int k = 0; k < 7; ++k) {
+    EXPECT_NEAR(Point(f.trail(), k).x, 0.5 * k, 1.0 / 64) << k;
+    EXPECT_NEAR(Point(f.trail(), k).y, 0.0, 1.0 / 64);
+  }
+}
+
+TEST(Trail, HeartbeatsWhileTheLeaderAvoidsAreOnTheTrailToo) {
+  TrailFollower f({-5, 0, 1});
+  f.Hear({0, 0, 1});
+  Message alive = PositionMessage(0, f.sequence++, {0, 1, 1});
+  alive.kind = MessageKind::kAlive;
+  f.uav.Tick({}, {alive});
+  ASSERT_EQ(f.trail().count, 2);
+  EXPECT_NEAR(Point(f.trail(), 1).y, 1.0, 1.0 / 64);
+}
+
+TEST(Trail, ALeaderThatComesBackNearWhereItWasCutsTheLoop) {
+  TrailFollower f({-5, 0, 1});
+  // into a cup 2 m deep and out again beside the way in
+  for (int i = 0; i <= 20; ++i) f.Hear({0.1 * i, 0, 1});
+  for (int i = 0; i <= 20; ++i) f.Hear({2.0 - 0.1 * i, 0.2, 1});
+  // what is left is the way to the cup's mouth and back out: no trip to the back
+  double deepest = 0;
+  for (int k = 0; k < f.trail().count; ++k) deepest = std::max(deepest, Point(f.trail(), k).x);
+  EXPECT_LE(f.trail().count, 3);
+  EXPECT_LT(deepest, 0.6);
+}
+
+TEST(Trail, AFullRingForgetsTheOldestPositions) {
+  TrailFollower f({-5, 0, 1});
+  const int heard = kTrailPoints + 10;
+  for (int i = 0; i < heard; ++i) f.Hear({0.5 * i, 0, 1});
+  ASSERT_EQ(f.trail().count, kTrailPoints);
+  EXPECT_NEAR(Point(f.trail(), 0).x, 0.5 * (heard - kTrailPoints), 1.0 / 64);
+  EXPECT_NEAR(Point(f.trail(), kTrailPoints - 1).x, 0.5 * (heard - 1), 1.0 / 64);
+}
+
+TEST(Trail, MemorylessFollowersKeepNoTrail) {
+  Uav f = Uav::Follower(1, 0, {0, 0, 1}, {-0.5, 0.5, 0});
+  f.Tick({}, {PositionMessage(0, 1, {1, 0, 1})});
+  EXPECT_EQ(f.params().workspace, nullptr);  // nothing to write: the paper's rules exactly
+}
+
+// A wall across x = 2 (its face at x 1.9) from y = -5 to y = 1.5 (mirrored in
+// y when `mirror` is -1); the leader went along it, through the opening beyond
+// y 1.5 and back behind it. A follower blocked by the wall on the way to its
+// slot retraces that path.
+SensorReadings WallReadings(Vec3 at, double mirror) {
+  SensorReadings s;
+  at.y *= mirror;
+  const bool in_front = at.y < 1.5 && at.x < 1.9;
+  if (in_front && 1.9 - at.x <= 0.5) s.range_m[static_cast<int>(Dir::kFront)] = 1.9 - at.x;
+  const bool behind = at.y < 1.5 && at.x > 2.1;
+  if (behind && at.x - 2.1 <= 0.5) s.range_m[static_cast<int>(Dir::kBack)] = at.x - 2.1;
+  if (at.x > 1.9 && at.x < 2.1 && at.y >= 1.5 && at.y - 1.5 <= 0.5) {
+    s.range_m[static_cast<int>(mirror > 0 ? Dir::kRight : Dir::kLeft)] = at.y - 1.5;  // the wall's end
+  }
+  return s;
+}
+
+// Flies the follower through the leader's messages and on, the wall sensed
+// all the while; true when it gets behind the wall within `ticks` decisions.
+bool PassesTheWall(double m, int ticks) {
+  TrailFollower f({1.5, -0.4 * m, 1}, {0, -0.4 * m, 0});
+  auto tick = [&](std::vector<Message> inbox) {
+    const Vec3 at = f.uav.state().target;
+    EXPECT_FALSE(at.x > 1.85 && at.x < 2.15 && at.y * m < 1.5) << "in the wall at " << at.x << ", " << at.y;
+    f.uav.Tick(WallReadings(at, m), std::move(inbox));
+    return f.uav.state().target.x > 2.5;
+  };
+  auto hear = [&](Vec3 leader) { return tick({PositionMessage(0, f.sequence++, leader)}); };
+  bool passed = false;
+  for (int i = 0; i <= 24; ++i) passed |= hear({1.5, 0.1 * i * m, 1});       // along the wall
+  for (int i = 1; i <= 15; ++i) passed |= hear({1.5 + 0.1 * i, 2.4 * m, 1});  // through the opening
+  for (int i = 1; i <= 24; ++i) passed |= hear({3.0, (2.4 - 0.1 * i) * m, 1});  // back behind the wall
+  for (int i = 0; i < ticks && !passed; ++i) passed = tick({});
+  return passed;
+}
+
+TEST(Trail, AFollowerBlockedByAWallRetracesTheLeadersWayRoundIt) {
+  EXPECT_TRUE(PassesTheWall(1.0, 200));
+  EXPECT_TRUE(PassesTheWall(-1.0, 200));
+}
+
+}  // namespace
+}  // namespace triflock::core::testing
