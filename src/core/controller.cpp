@@ -226,6 +226,10 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
       TRIFLOCK_ASSERT(state->aborted < kDirCount);
       p.blocked[state->aborted] = true;
       state->aborted = -1;
+      // a move on the trail that the reflex aborted met something the sensors
+      // saw late (a thin leg across a diagonal): the slot rules take over
+      Trail* trail = params.workspace ? &params.workspace->trail : nullptr;
+      if (trail && trail->cursor >= 0) trail->blocked = kTrailWait;
     }
     Decide(params, state, input, p, goal_changed, &decided);
     if (decided.send || !out.send) out = decided;

@@ -323,7 +323,7 @@ inline constexpr double kTrailSpacingM = 0.5;  // a position closer than this to
 // the 0.4 m two positions on either side of the thinnest wall are apart (0.1 m
 // plus the 0.15 m keep-out each side), so the cut never crosses a wall
 inline constexpr double kTrailLoopM = 0.3;
-inline constexpr std::int16_t kTrailWait = 10;  // blocked decisions on the trail before the slot rules take over
+inline constexpr std::int16_t kTrailWait = 40;  // decisions to reach the next position before the slot rules take over
 inline constexpr double kTrailReachSpacings = 2.0;  // a trail whose nearest position is farther (in I_d) is lost
 
 Vec3 TrailPoint(const Trail& t, int k);

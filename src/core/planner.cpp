@@ -26,8 +26,9 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
 
   if (MaySettle(*state, is_slot) && SettleAtSlot(params, state, at, goal)) return Hover(Mode::kDone);
 
-  // planning with memory: a follower blocked on the way to its slot retraces its leader's trail
-  if (is_slot && params.workspace) {
+  // planning with memory: a follower blocked on the way to its slot retraces its
+  // leader's trail (before the dissolve: a held slot keeps the settling rules, §5)
+  if (is_slot && !state->dissolved && params.workspace) {
     Decision d;
     if (TrailStep(params, state, plane, s, at, goal, cls, &d)) return d;
   }

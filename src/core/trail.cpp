@@ -183,19 +183,16 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
     ++t->cursor;
     t->blocked = 0;
   }
-  Dir dir = Dir::kFront;
-  if (MoveToward(params, s, at, TrailPoint(*t, t->cursor), &dir)) {
-    t->blocked = 0;
-    *out = Move(dir, cls);
-    return true;
-  }
-  // blocked: another UAV on the trail moves on soon; what does not (a crowd,
-  // or an obstacle between this UAV and the position) is the slot rules' to avoid
+  // a position not reached within kTrailWait decisions (blocked, or moves
+  // aborted by the in-flight reflex): another UAV on the trail moves on sooner;
+  // what does not (a crowd, or an obstacle between this UAV and the position)
+  // is the slot rules' to avoid
   if (++t->blocked > kTrailWait) {
     Leave(state, t, at);
     return false;
   }
-  *out = Hover(AvoidClass(cls));
+  Dir dir = Dir::kFront;
+  *out = MoveToward(params, s, at, TrailPoint(*t, t->cursor), &dir) ? Move(dir, cls) : Hover(AvoidClass(cls));
   return true;
 }
 
