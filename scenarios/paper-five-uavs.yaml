@@ -1,10 +1,12 @@
 # The paper's Fig. 5 flight: five UAVs in two triangles sharing a vertex cross
 # a room, pass a cabinet, reach the common goal above a table, and the leader
-# then flies alone to its individual goal underneath the table.
+# then flies alone to its individual goal underneath the table. The paper's
+# rules exactly: no planning memory (docs/algorithm.md §12).
 format: triflock/1
 name: paper-five-uavs
 seed: 1
 sim:      { dt: 0.02, max_time: 120 }
+planner:  { memory_kib: 0 }
 arena:    { min: [-3, -3, 0], max: [15, 3, 3] }
 swarm:
   count: 5

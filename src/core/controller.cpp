@@ -220,16 +220,24 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     state->returning = false;
     ControllerOutput decided = out;
     Perception p = Perceive(params, input.sensors);
+    ControllerWorkspace* ws = params.workspace;
     if (state->aborted >= 0) {
       // the move just aborted stays blocked for this decision, or the reflex
       // and the planner would trade places forever
       TRIFLOCK_ASSERT(state->aborted < kDirCount);
       p.blocked[state->aborted] = true;
+      if (ws) {
+        // with planning memory, for kReflexMemory decisions (docs/algorithm.md §12);
+        // a move on the trail that the reflex aborted met something the sensors
+        // saw late (a thin leg across a diagonal): the slot rules take over
+        ws->reflex = {state->aborted, kReflexMemory};
+        if (ws->trail.cursor >= 0) ws->trail.blocked = kTrailWait;
+      }
       state->aborted = -1;
-      // a move on the trail that the reflex aborted met something the sensors
-      // saw late (a thin leg across a diagonal): the slot rules take over
-      Trail* trail = params.workspace ? &params.workspace->trail : nullptr;
-      if (trail && trail->cursor >= 0) trail->blocked = kTrailWait;
+    } else if (ws && ws->reflex.decisions > 0) {
+      TRIFLOCK_ASSERT(ws->reflex.dir >= 0 && ws->reflex.dir < kDirCount);
+      p.blocked[ws->reflex.dir] = true;
+      --ws->reflex.decisions;
     }
     Decide(params, state, input, p, goal_changed, &decided);
     if (decided.send || !out.send) out = decided;

@@ -136,7 +136,7 @@ Decision ClimbStep(const ControllerParams& params, ControllerState* state, const
     ++state->counter;
     return Move(climb, state->maneuver_mode);
   }
-  state->climb_failed = true;  // no way over: go round instead
+  state->climb_failed = true;  // no way over
   return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidMedium, true);
 }
 
@@ -193,6 +193,48 @@ Decision BackOutStep(const ControllerParams& params, ControllerState* state, con
     if (!Blocked(s, d) && d != state->blocked) return Move(d, Mode::kAvoidHard);
   }
   return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard, true);
+}
+
+// Planning memory (docs/algorithm.md §12): boundary following with a fixed goal
+// has met an arena face (the obstacle reaches across the arena); the first time
+// at this altitude it turns round, the second the plane is blocked whole there
+// and the UAV tries the lowest, then the highest altitude it can fly at (under
+// a hanging slab, over a partition the climb could not pass). True when the
+// maneuver ends for the new altitude.
+bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState* state, const Plane& plane,
+                                const Perception& s, Vec3 at) {
+  const Dir d = state->heading;
+  if (!Blocked(s, d) || AxisOf(d) == plane.n) return false;
+  const int axis = AxisOf(d);
+  const double face = SignOf(d) > 0.0 ? params.arena_max[axis] : params.arena_min[axis];
+  if (Abs(face - at[axis]) > params.block_distance_m + params.step_m) return false;
+  LayerSearch& layers = params.workspace->layers;
+  const std::int32_t goal = state->dissolved ? -2 : state->waypoint;
+  if (layers.waypoint != goal) layers = LayerSearch{goal};
+  if (!layers.face_turned) {
+    layers.face_turned = true;
+    layers.face = static_cast<std::int8_t>(d);
+    FlipSide(state);
+    state->hit_point = at;
+    state->counter = 0;
+    return false;
+  }
+  // the same face again: the other side has not been reached yet
+  if (static_cast<int>(d) != static_cast<int>(Opposite(static_cast<Dir>(layers.face)))) return false;
+  if (layers.lowest_tried && layers.highest_tried) return false;
+  const bool lowest = !layers.lowest_tried;
+  (lowest ? layers.lowest_tried : layers.highest_tried) = true;
+  layers.face_turned = false;
+  ResetManeuver(state);
+  // the lowest (highest) altitude at which the floor (the arena's ceiling) is
+  // out of the sensors' range, so that it does not make every obstacle met
+  // there one of class hard; what stands on the floor below it the sensors
+  // block as usual
+  const double margin = params.sensor_range_m + params.step_m;
+  state->hold_z = lowest ? params.arena_min.z + margin : params.arena_max.z - margin;
+  state->best_cost = 1e300;
+  state->stall = 0;
+  return true;
 }
 
 // following: the rules that end it, turn it round or hand over to a climb
@@ -254,6 +296,10 @@ ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* sta
     state->loop_mark = at;
     state->loop_power = state->loop_power < (1 << 20) ? state->loop_power * 2 : state->loop_power;
     state->loop_steps = 0;
+  }
+  if (params.workspace && !is_slot && plane.n == 2 && (LeadsTeam(*state) || state->dissolved) &&
+      BlockedWholeAtThisAltitude(params, state, plane, s, at)) {
+    return {true, {}};
   }
   // out of the plane after a climb that failed: return to the held coordinate first
   if (off_hold) {

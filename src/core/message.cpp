@@ -79,7 +79,11 @@ InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, cons
         state->leader_position = {m.position[0], m.position[1], m.position[2]};
         state->has_leader_position = true;
       }
-    } else if (m.kind == MessageKind::kPosition && !state->dissolved) {
+    } else if ((m.kind == MessageKind::kPosition || (params.workspace && m.kind == MessageKind::kAlive)) &&
+               !state->dissolved) {
+      // with planning memory a heartbeat's position (where the leader flies
+      // while it avoids) moves the slot too: the trail keeps the way there
+      // (docs/algorithm.md §12)
       if (!state->has_leader_position || m.sequence > state->leader_sequence) {
         state->leader_position = {m.position[0], m.position[1], m.position[2]};
         state->leader_sequence = m.sequence;

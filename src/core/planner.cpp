@@ -28,7 +28,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
 
   // planning with memory: a follower blocked on the way to its slot retraces its
   // leader's trail (before the dissolve: a held slot keeps the settling rules, §5)
-  if (is_slot && !state->dissolved && params.workspace) {
+  if (is_slot && params.workspace && (!state->dissolved || !params.workspace->trail.final_retraced)) {
     Decision d;
     if (TrailStep(params, state, plane, s, at, goal, cls, &d)) return d;
   }

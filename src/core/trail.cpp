@@ -79,6 +79,7 @@ void Leave(ControllerState* state, Trail* t, Vec3 at) {
   t->cursor = -1;
   t->blocked = 0;
   t->retraced = true;
+  t->final_retraced = state->dissolved;
   // the memoryless rules go on from where the trail left this UAV
   state->hold_z = at.z;
   state->hold_x = at.x;
@@ -102,6 +103,7 @@ void TrailClear(Trail* t) {
   t->blocked = 0;
   t->anchored = false;
   t->retraced = false;
+  t->final_retraced = false;
 }
 
 void TrailRecord(Trail* t, Vec3 p) {

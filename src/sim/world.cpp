@@ -75,6 +75,8 @@ void FinishWorld(World& w) {
   // the formation plan, for repairs (moving World keeps the vectors' buffers)
   p.links = w.plan_links.data();
   p.team_slots = w.plan_slots.data();
+  p.arena_min = def.arena.min;
+  p.arena_max = def.arena.max;
   const double half_angle = def.swarm.half_angle_deg * core::kPi / 180.0;
   w.slot_offset_of_side[0] = core::SlotOffset(core::Side::kLeft, def.swarm.spacing, half_angle);
   w.slot_offset_of_side[1] = core::SlotOffset(core::Side::kRight, def.swarm.spacing, half_angle);

@@ -75,6 +75,27 @@ TEST(Trail, MemorylessFollowersKeepNoTrail) {
   EXPECT_EQ(f.params().workspace, nullptr);  // nothing to write: the paper's rules exactly
 }
 
+TEST(Trail, WithPlanningMemoryAHeartbeatMovesTheSlotToo) {
+  // the paper's NULL: while its leader avoids, a follower holds its slot; with
+  // the trail to keep the way, the heartbeat's position moves the slot on
+  for (const bool memory : {false, true}) {
+    TrailFollower f({-1, 0, 1}, {-0.5, 0.5, 0});
+    if (!memory) f.uav.params().workspace = nullptr;
+    f.Hear({0, 0, 1});
+    for (int i = 0; i < 10; ++i) f.uav.Tick();  // at its slot (-0.5, 0.5, 1)
+    Message alive = PositionMessage(0, f.sequence++, {0, 2, 1});
+    alive.kind = MessageKind::kAlive;
+    f.uav.Tick({}, {alive});
+    for (int i = 0; i < 40; ++i) f.uav.Tick();
+    const Vec3 at = f.uav.state().target;
+    if (memory) {
+      EXPECT_NEAR(at.y, 2.5, 0.06);
+    } else {
+      EXPECT_NEAR(at.y, 0.5, 0.06);
+    }
+  }
+}
+
 // A wall across x = 2 (its face at x 1.9) from y = -5 to y = 1.5 (mirrored in
 // y when `mirror` is -1); the leader went along it, through the opening beyond
 // y 1.5 and back behind it. A follower blocked by the wall on the way to its

@@ -280,6 +280,24 @@ TEST(Scenarios, PartitionThenSlabFollowerRetracesTheLeadersTrail) {
       fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "partition-then-slab.yaml", 3, 2);
 }
 
+// Planning memory's layer search (docs/algorithm.md §12): a slab hanging across
+// the whole arena. The leader meets both side faces at its altitude, tries the
+// lowest altitude and passes under; the memoryless rules never find the way.
+TEST(Scenarios, HangingSlabIsPassedUnderWithPlanningMemory) {
+  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "hanging-slab.yaml";
+  const fs::path dir = FlyTestFlight("hanging-slab", 3);
+  double lowest_under = 1e9;  // the leader's altitude under the slab (x 4 .. 4.6)
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 0 && row.x > 4.0 && row.x < 4.6) lowest_under = std::min(lowest_under, row.z);
+  }
+  EXPECT_LT(lowest_under, 1.0 - 0.1);  // under the slab with the UAV's radius to spare
+  const fs::path without = FreshDir("hanging-slab-memoryless");
+  const Result r0 = RunCli("run " + scenario.string() + " -o " + without.string() +
+                           " --quiet --set planner.memory_kib=0");
+  EXPECT_EQ(r0.exit_code, 1);
+  EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), 0);
+}
+
 // Two ceilings across a vertical shaft, their openings offset in x from the
 // goal straight above: the YZ search (x held) circles below the first one until
 // it falls back to an XZ search, which finds each opening.

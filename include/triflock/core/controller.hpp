@@ -72,13 +72,36 @@ struct Trail {
   float engaged_m = 0.0f;                // m, Manhattan distance to the slot when the retrace began
   bool anchored = false;
   bool retraced = false;                 // retraced to its end: not again until the leader lays more
+  bool final_retraced = false;           // retraced after the dissolve: not again
 };
 
 // Memory the caller owns and hands to one UAV's controller (docs/algorithm.md
 // §12): what it needs beyond ControllerState. None (null): the paper's
 // memoryless rules, exactly.
+// A UAV with a fixed goal whose XY search is blocked whole at its held
+// altitude (boundary following met the arena's faces on both sides) tries the
+// lowest, then the highest altitude it can fly at (docs/algorithm.md §12).
+struct LayerSearch {
+  std::int32_t waypoint = -1;  // the goal the flags are for (the waypoint index; -2: after the dissolve)
+  bool face_turned = false;    // following met an arena face and turned round at this altitude
+  std::int8_t face = -1;       // the heading (Dir) that met it
+  bool lowest_tried = false;
+  bool highest_tried = false;
+};
+
+// A move the in-flight reflex turned back stays blocked for a while
+// (docs/algorithm.md §12): without memory it is blocked for one decision, and
+// a move the sensors see free but the reflex turns back every time (another
+// UAV in a blind spot beside) is retried until the stall rule ends it.
+struct ReflexMemory {
+  std::int8_t dir = -1;        // the direction (Dir) turned back
+  std::int16_t decisions = 0;  // decisions it stays blocked
+};
+
 struct ControllerWorkspace {
   Trail trail;
+  LayerSearch layers;
+  ReflexMemory reflex;
 };
 
 // Fixed parameters of one UAV's controller; the controller never mutates them.
@@ -121,6 +144,9 @@ struct ControllerParams {
   // planning with memory (docs/algorithm.md §12): this UAV's workspace, owned
   // by the caller and written by the controller (null: memoryless)
   ControllerWorkspace* workspace = nullptr;
+  // the arena's faces (a UAV knows the room it flies in): m, world frame
+  Vec3 arena_min{-1e9, -1e9, -1e9};
+  Vec3 arena_max{1e9, 1e9, 1e9};
 };
 
 // EPBHA maneuver in progress.
