@@ -151,6 +151,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   bench_cmd->add_option("--threads", bench.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   bench_cmd->add_option("--seed", bench.seed, "seed of the synthetic world");
+  bench_cmd->add_option("--memory-kib", bench.memory_kib, "planner.memory_kib of every UAV (default 8; 0: memoryless)")
+      ->check(CLI::Range(0, 1024));
   bench_cmd->add_option("--pillar-size", bench.pillar_size_m, "pillar side in m (default: 5% of the swarm's square)")
       ->check(CLI::NonNegativeNumber);
 

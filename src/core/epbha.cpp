@@ -196,8 +196,8 @@ Decision BackOutStep(const ControllerParams& params, ControllerState* state, con
 }
 
 // Planning memory (docs/algorithm.md §12): boundary following with a fixed goal
-// has met an arena face (the obstacle reaches across the arena); the first time
-// at this altitude it turns round, the second the plane is blocked whole there
+// has met an arena face (the obstacle reaches across the arena); once it has
+// met the opposite face too at this altitude, the plane is blocked whole there
 // and the UAV tries the lowest, then the highest altitude it can fly at (under
 // a hanging slab, over a partition the climb could not pass). True when the
 // maneuver ends for the new altitude.
@@ -211,12 +211,11 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
   LayerSearch& layers = params.workspace->layers;
   const std::int32_t goal = state->dissolved ? -2 : state->waypoint;
   if (layers.waypoint != goal) layers = LayerSearch{goal};
+  // the first face met at this altitude is remembered (following goes on as
+  // without memory: round the corner, over, or back along the obstacle)
   if (!layers.face_turned) {
     layers.face_turned = true;
     layers.face = static_cast<std::int8_t>(d);
-    FlipSide(state);
-    state->hit_point = at;
-    state->counter = 0;
     return false;
   }
   // the same face again: the other side has not been reached yet

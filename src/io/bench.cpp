@@ -97,6 +97,7 @@ BenchWorldDef MakeBenchWorld(const BenchOptions& o) {
   sim::WorldDef& def = w.base;
   def.name = "bench";
   def.seed = o.seed;
+  def.planner.memory_kib = o.memory_kib;
   def.sim.max_time = 1e6;  // the bench decides how long to fly
   std::mt19937_64 rng(o.seed);
 
@@ -219,6 +220,7 @@ int RunBench(const BenchOptions& o, std::ostream& out) {
   j["warmup"] = o.warmup;
   j["threads"] = simulation.threads();
   j["seed"] = o.seed;
+  j["memory_kib"] = o.memory_kib;
   j["world"] = {{"groups", group_count},
                 {"arena_m", {size.x, size.y, size.z}},
                 {"pillar_size_m", pillar_size},

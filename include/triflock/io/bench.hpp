@@ -22,6 +22,7 @@ struct BenchOptions {
   // (their size follows from N and M). Given, they fill 5% of a square of their
   // own, centred on the swarm's, and the arena is the larger of the two.
   double pillar_size_m = 0.0;
+  std::int32_t memory_kib = 8;  // planner.memory_kib of every UAV (0: the paper's memoryless rules)
 };
 
 // The synthetic world: independent triangle groups of three, each with its own
