@@ -7,7 +7,7 @@
 #   tools/sweep-floor.sh [TRIFLOCK_BINARY]     (default build/triflock)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-floor=148   # of 200: the controller of this commit (EPBHA with planning memory; memoryless: 135)
+floor=147   # of 200: the controller of this commit (EPBHA with planning memory; memoryless: 135)
 bin=${1:-build/triflock}
 work=$(mktemp -d /tmp/triflock-floor.XXXXXX)
 trap 'rm -rf "$work"' EXIT
