@@ -25,6 +25,8 @@ struct Decision {
   core::ControllerState state;    // before the tick
   core::ControllerInput input;
   std::vector<core::Message> inbox;
+  // planning memory (docs/algorithm.md §12): the workspace before the tick, when there is one
+  std::shared_ptr<const core::ControllerWorkspace> workspace;
 };
 
 // The paper's controller on every UAV, keeping a copy of each deciding tick.
@@ -33,6 +35,7 @@ class RecordingSwarm final : public sim::SwarmController {
   explicit RecordingSwarm(std::vector<Decision>* out) : out_(out) {}
   void Init(const sim::World& world) override {
     states_.resize(static_cast<std::size_t>(world.count));
+    workspaces_.assign(world.def.planner.memory_kib > 0 ? static_cast<std::size_t>(world.count) : 0, {});
     for (std::int32_t i = 0; i < world.count; ++i) {
       core::ControllerInit(world.Params(i), world.starts[static_cast<std::size_t>(i)],
                            &states_[static_cast<std::size_t>(i)]);
@@ -42,12 +45,16 @@ class RecordingSwarm final : public sim::SwarmController {
             core::ControllerOutput* outputs) override {
     for (std::int32_t i = begin; i < end; ++i) {
       const auto k = static_cast<std::size_t>(i - begin);
-      const core::ControllerParams params = world.Params(i);
+      core::ControllerParams params = world.Params(i);
+      core::ControllerWorkspace* ws = workspaces_.empty() ? nullptr : &workspaces_[static_cast<std::size_t>(i)];
+      params.workspace = ws;
       core::ControllerState& state = states_[static_cast<std::size_t>(i)];
       const core::ControllerState before = state;
+      const core::ControllerWorkspace ws_before = ws ? *ws : core::ControllerWorkspace{};
       core::ControllerStep(params, &state, inputs[k], &outputs[k]);
       if (!outputs[k].decided) continue;
-      Decision d{params, before, inputs[k], {}};
+      Decision d{params, before, inputs[k], {}, nullptr};
+      if (ws) d.workspace = std::make_shared<const core::ControllerWorkspace>(ws_before);
       d.inbox.assign(inputs[k].inbox, inputs[k].inbox + inputs[k].inbox_count);
       out_->push_back(std::move(d));
     }
@@ -57,6 +64,7 @@ class RecordingSwarm final : public sim::SwarmController {
  private:
   std::vector<Decision>* out_;
   std::vector<core::ControllerState> states_;
+  std::vector<core::ControllerWorkspace> workspaces_;
 };
 
 }  // namespace
@@ -85,6 +93,8 @@ int main(int argc, char** argv) {
     std::uint64_t checksum = 0;
     for (Decision& d : decisions) {
       core::ControllerState state = d.state;
+      core::ControllerWorkspace workspace = d.workspace ? *d.workspace : core::ControllerWorkspace{};
+      d.params.workspace = d.workspace ? &workspace : nullptr;
       d.input.inbox = d.inbox.data();
       core::ControllerStep(d.params, &state, d.input, &out);
       CALLGRIND_DUMP_STATS;
