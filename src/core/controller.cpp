@@ -113,6 +113,36 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   }
 }
 
+// m^2, squared distance from p to the way of a neighbour's beacon (the segment
+// from where it was to where it flies)
+double BeaconDistance2(Vec3 p, const Beacon& b) {
+  const Vec3 a = b.position.ToVec3();
+  const Vec3 ab = b.target.ToVec3() - a;
+  const Vec3 ap = p - a;
+  const double len2 = Dot(ab, ab);
+  double t = len2 > kEps ? Dot(ap, ab) / len2 : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  const Vec3 d = ap - t * ab;
+  return Dot(d, d);
+}
+
+// Beacons (docs/algorithm.md §12): a move is blocked when it would end, or pass
+// half-way, nearer than params.separation_m to a neighbour's way and nearer
+// than this UAV is now (moving away is always allowed).
+bool BeaconBlocks(const ControllerParams& params, const ControllerInput& input, Vec3 from, Vec3 to) {
+  const double sep2 = params.separation_m * params.separation_m;
+  const Vec3 mid = 0.5 * (from + to);
+  for (std::int32_t k = 0; k < input.beacon_count; ++k) {
+    const Beacon& b = input.beacons[k];
+    if (static_cast<std::int32_t>(b.sender) == params.id) continue;
+    const double now = BeaconDistance2(from, b);
+    const double end = BeaconDistance2(to, b);
+    const double half = BeaconDistance2(mid, b);
+    if ((end < sep2 && end < now) || (half < sep2 && half < now)) return true;
+  }
+  return false;
+}
+
 // Safety reflexes between lattice points; both fly back to the coordinate
 // the move started from, which was free (docs/algorithm.md §2).
 // 1. something is closer in the direction of travel than any static
@@ -136,6 +166,10 @@ void InFlightReflex(const ControllerParams& params, ControllerState* state, cons
     } else if (dir != Opposite(static_cast<Dir>(travel))) {
       abort = reading < params.keep_out_m;
     }
+  }
+  // a neighbour's beacon says it flies into the way of this move
+  if (!abort && travel >= 0 && !state->returning && input.beacon_count > 0 && params.separation_m > 0.0) {
+    abort = BeaconBlocks(params, input, input.position, state->target);
   }
   if (abort) {
     state->returning = true;
@@ -238,6 +272,12 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
       TRIFLOCK_ASSERT(ws->reflex.dir >= 0 && ws->reflex.dir < kDirCount);
       p.blocked[ws->reflex.dir] = true;
       --ws->reflex.decisions;
+    }
+    if (input.beacon_count > 0 && params.separation_m > 0.0) {
+      for (int d = 0; d < kDirCount; ++d) {
+        const Vec3 to = state->target + params.step_m * UnitOf(static_cast<Dir>(d));
+        if (BeaconBlocks(params, input, state->target, to)) p.blocked[d] = true;
+      }
     }
     Decide(params, state, input, p, goal_changed, &decided);
     if (decided.send || !out.send) out = decided;

@@ -9,6 +9,7 @@
 #include "observer.hpp"
 #include "obstacle_index.hpp"
 #include "parallel.hpp"
+#include "beacons.hpp"
 #include "radio.hpp"
 #include "sensing.hpp"
 #include "swarm_state.hpp"
@@ -70,12 +71,14 @@ struct Simulation::Stages {
         hints(static_cast<std::size_t>(world.count)),
         sensing(world, pool.size()),
         radio(world, pool.size()),
+        beacons(world, pool.size()),
         grid(world, pool.size()),
         observer(world, pool.size()),
         blocks(static_cast<std::size_t>(pool.size())) {
     for (Block& b : blocks) {
       b.inputs.resize(kBlock);
       b.outputs.resize(kBlock);
+      if (beacons.enabled()) b.heard.resize(kBlock * core::kMaxBeacons);
     }
     failing_now.reserve(world.failures.size());
   }
@@ -85,12 +88,14 @@ struct Simulation::Stages {
   SensingHints hints;  // left by the observer (and pair sweep) for the next step's sensing
   Sensing sensing;
   Radio radio;
+  Beacons beacons;
   UavGrid grid;
   Observer observer;
   // one thread's block of controller inputs and outputs, and the time it spent
   struct alignas(64) Block {
     std::vector<core::ControllerInput> inputs;    // kBlock
     std::vector<core::ControllerOutput> outputs;  // kBlock
+    std::vector<core::Beacon> heard;              // kBlock x core::kMaxBeacons, with beacons
     double sense = 0.0, control = 0.0, integrate = 0.0;  // s, since the start
   };
   std::vector<Block> blocks;  // one per thread
@@ -135,6 +140,7 @@ void Simulation::Step() {
     ++s.state.failed_count;
   }
   s.radio.Broadcast(s.pool, s.state, step_);
+  s.beacons.Publish(s.pool);
   s.state.x.swap(s.state.next_x);
   s.state.y.swap(s.state.next_y);
   s.state.z.swap(s.state.next_z);
@@ -208,6 +214,11 @@ void Simulation::SenseThinkIntegrate() {
         input.time_s = t;
         input.position = {st.x[i], st.y[i], st.z[i]};
         s.radio.Deliver(due, i, input, radio);
+        if (s.beacons.enabled()) {
+          core::Beacon* heard = blk.heard.data() + (i - b) * core::kMaxBeacons;
+          input.beacons = heard;
+          input.beacon_count = s.beacons.Heard(st, s.grid, i, heard, thread);
+        }
       }
       controller_->Step(world_, static_cast<std::int32_t>(b), static_cast<std::int32_t>(e), in, out);
       for (std::size_t i = b; i < e; ++i) {
@@ -230,6 +241,7 @@ void Simulation::SenseThinkIntegrate() {
           st.slot_side[i] = link.leader == o.leader ? static_cast<std::uint8_t>(link.side) : kSlotFromPlan;
         }
         s.radio.Post(i, o, radio);
+        if (!st.failed[i]) s.beacons.Send(step_, i, {st.x[i], st.y[i], st.z[i]}, o.target, thread);
       }
       // integrate into the next positions (this step's stay visible to the radio)
       const auto t2 = Clock::now();
@@ -271,9 +283,11 @@ Metrics Simulation::metrics() const {
   m.steps = step_;
   m.sim_time_s = time();
   s.observer.Fill(s.state, m);
-  m.messages_sent = s.radio.sent();
-  m.messages_delivered = s.radio.delivered();
-  m.message_bytes = m.messages_sent * static_cast<std::int64_t>(core::kMessageBytes);
+  // leader-to-follower messages and beacons (docs/algorithm.md §12)
+  m.messages_sent = s.radio.sent() + s.beacons.sent();
+  m.messages_delivered = s.radio.delivered() + s.beacons.delivered();
+  m.message_bytes = s.radio.sent() * static_cast<std::int64_t>(core::kMessageBytes) +
+                    s.beacons.sent() * static_cast<std::int64_t>(core::kBeaconBytes);
   m.nan_readings = controller_->FaultCount();
   m.uav_failures = s.state.failed_count;
   m.readings_dropped = s.sensing.readings_dropped();

@@ -77,6 +77,13 @@ void FinishWorld(World& w) {
   p.team_slots = w.plan_slots.data();
   p.arena_min = def.arena.min;
   p.arena_max = def.arena.max;
+  // beacons: the period, and the separation they keep (two radii, plus a step
+  // for each UAV: the neighbour's beacon is up to a period old)
+  w.beacon_period_steps =
+      def.comms.beacon_hz <= 0.0
+          ? 0
+          : std::max<std::int32_t>(1, static_cast<std::int32_t>(std::lround(1.0 / (def.comms.beacon_hz * def.sim.dt))));
+  p.separation_m = w.beacon_period_steps > 0 ? 2.0 * def.uav.radius + 2.0 * def.planner.step : 0.0;
   const double half_angle = def.swarm.half_angle_deg * core::kPi / 180.0;
   w.slot_offset_of_side[0] = core::SlotOffset(core::Side::kLeft, def.swarm.spacing, half_angle);
   w.slot_offset_of_side[1] = core::SlotOffset(core::Side::kRight, def.swarm.spacing, half_angle);

@@ -298,6 +298,38 @@ TEST(Scenarios, HangingSlabIsPassedUnderWithPlanningMemory) {
   EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), 0);
 }
 
+// Beacons (docs/algorithm.md §12): a hundred UAVs in one formation through
+// boxes. Without beacons followers crossing in the blind spots between the
+// cones touch; with them nobody does, every UAV reaches its goal, the beacons
+// are counted with the messages, and the flight is the same at any thread count.
+TEST(Scenarios, BeaconsKeepACrowdedFormationFromTouching) {
+  const fs::path scenario =
+      fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "crowded-boxes-100.yaml";
+  const fs::path without = FreshDir("crowded-no-beacons");
+  RunCli("run " + scenario.string() + " -o " + without.string() + " --quiet");
+  const auto m0 = ReadJson(without / "metrics.json");
+  EXPECT_GT(m0["collisions"]["uav_uav"].get<int>(), 0);
+  std::string trajectory[2];
+  for (int threads : {1, 3}) {
+    const fs::path dir = FreshDir("crowded-beacons-" + std::to_string(threads));
+    const Result r = RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet --threads " +
+                            std::to_string(threads) + " --set comms.beacon_hz=10");
+    EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+    const auto m = ReadJson(dir / "metrics.json");
+    EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
+    EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
+    EXPECT_EQ(m["goals_reached"].get<int>(), 100);
+    // 100 UAVs beacon ten times a second: far more messages, each of 29 bytes
+    const double seconds = m["sim_time_s"].get<double>();
+    EXPECT_GE(m["messages"]["sent"].get<double>(), m0["messages"]["sent"].get<double>() * 0.5 + 0.9 * 1000 * seconds);
+    EXPECT_GT(m["messages"]["bytes"].get<double>(), 24.0 * m["messages"]["sent"].get<double>());
+    std::ifstream in(dir / "trajectory.csv", std::ios::binary);
+    trajectory[threads == 1 ? 0 : 1].assign(std::istreambuf_iterator<char>(in), {});
+  }
+  EXPECT_FALSE(trajectory[0].empty());
+  EXPECT_TRUE(trajectory[0] == trajectory[1]) << "beacons made the flight depend on the thread count";
+}
+
 // Two ceilings across a vertical shaft, their openings offset in x from the
 // goal straight above: the YZ search (x held) circles below the first one until
 // it falls back to an XZ search, which finds each opening.

@@ -10,6 +10,7 @@
 // No heap, no exceptions, no I/O, no clock, no globals.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "triflock/core/formation.hpp"
@@ -144,6 +145,10 @@ struct ControllerParams {
   // planning with memory (docs/algorithm.md §12): this UAV's workspace, owned
   // by the caller and written by the controller (null: memoryless)
   ControllerWorkspace* workspace = nullptr;
+  // beacons (docs/algorithm.md §12): a move that would end nearer than this to
+  // a neighbour's beacon (its position or the way to its target) and nearer
+  // than it is now is blocked; 0: no beacon rule
+  double separation_m = 0.0;
   // the arena's faces (a UAV knows the room it flies in): m, world frame
   Vec3 arena_min{-1e9, -1e9, -1e9};
   Vec3 arena_max{1e9, 1e9, 1e9};
@@ -235,12 +240,28 @@ inline Vec3 SlotOffsetNow(const ControllerParams& params, const ControllerState&
   return SlotOffsetTo(params, state.leader);
 }
 
+// A neighbour's position beacon (comms.beacon_hz, docs/algorithm.md §12): where
+// it was and where it was flying to when it sent it. On the wire: kind, sender,
+// position, target (float32): kBeaconBytes.
+struct Beacon {
+  std::uint32_t sender = 0;
+  Position3f position;
+  Position3f target;
+};
+inline constexpr std::size_t kBeaconBytes = 1 + 4 + 2 * 3 * 4;
+static_assert(kBeaconBytes <= kMaxMessageBytes, "a beacon must fit a Crazyflie radio packet");
+inline constexpr std::int32_t kMaxBeacons = 8;  // the nearest neighbours' beacons a controller gets
+
 struct ControllerInput {
   double time_s = 0.0;
   Vec3 position;                   // m, the UAV's own position estimate
   SensorReadings sensors;
   const Message* inbox = nullptr;  // messages received since the last tick
   std::int32_t inbox_count = 0;
+  // the last beacon heard from each neighbour in beacon range, nearest first
+  // (at most kMaxBeacons; none when comms.beacon_hz is 0)
+  const Beacon* beacons = nullptr;
+  std::int32_t beacon_count = 0;
 };
 
 struct ControllerOutput {

@@ -81,6 +81,7 @@ template <class V> void Fields(V& v, sim::CommsDef& c) {
   v("range", c.range, NonNegative{});
   v("latency", c.latency, NonNegative{});
   v("loss", c.loss, Closed{0, 1});
+  v("beacon_hz", c.beacon_hz, NonNegative{});
 }
 
 template <class V> void Fields(V& v, core::FormationLink& l) {

@@ -54,6 +54,7 @@ struct CommsDef {
   double range = 30;       // m
   double latency = 0.0;    // s
   double loss = 0.0;       // probability a message is not received
+  double beacon_hz = 0.0;  // position beacons to UAVs within 1 m (docs/algorithm.md §12); 0: none
 };
 
 struct SwarmDef {

@@ -77,6 +77,7 @@ struct World {
   std::int64_t max_steps = 0;
   std::int32_t sensor_period_steps = 1;         // sensors sampled every this many steps
   std::int32_t latency_steps = 1;               // a message sent at step k is received at k + this
+  std::int32_t beacon_period_steps = 0;         // a UAV beacons every this many steps (0: no beacons)
   double uav_cell_m = 1.0;                      // separation is exact below this distance
 
   std::int32_t team_count() const { return static_cast<std::int32_t>(team_leader.size()); }
