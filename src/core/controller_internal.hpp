@@ -324,9 +324,9 @@ inline constexpr double kTrailSpacingM = 0.5;  // a position closer than this to
 // plus the 0.15 m keep-out each side), so the cut never crosses a wall
 inline constexpr double kTrailLoopM = 0.3;
 inline constexpr std::int16_t kTrailWait = 40;  // decisions to reach the next position before the slot rules take over
-inline constexpr double kTrailReachSpacings = 2.0;
+inline constexpr double kTrailReachSpacings = 2.0;  // a trail whose nearest position is farther (in I_d) is lost
 // decisions a move the in-flight reflex turned back stays blocked (planning memory)
-inline constexpr std::int16_t kReflexMemory = 25;  // a trail whose nearest position is farther (in I_d) is lost
+inline constexpr std::int16_t kReflexMemory = 25;
 
 Vec3 TrailPoint(const Trail& t, int k);
 void TrailClear(Trail* t);

@@ -213,8 +213,8 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
   if (layers.waypoint != goal) layers = LayerSearch{goal};
   // the first face met at this altitude is remembered (following goes on as
   // without memory: round the corner, over, or back along the obstacle)
-  if (!layers.face_turned) {
-    layers.face_turned = true;
+  if (!layers.face_met) {
+    layers.face_met = true;
     layers.face = static_cast<std::int8_t>(d);
     return false;
   }
@@ -223,7 +223,7 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
   if (layers.lowest_tried && layers.highest_tried) return false;
   const bool lowest = !layers.lowest_tried;
   (lowest ? layers.lowest_tried : layers.highest_tried) = true;
-  layers.face_turned = false;
+  layers.face_met = false;
   ResetManeuver(state);
   // the lowest (highest) altitude at which the floor (the arena's ceiling) is
   // out of the sensors' range, so that it does not make every obstacle met

@@ -10,16 +10,18 @@ Beacons::Beacons(const World& world, int threads) : world_(world), threads_(stat
   sent_now_.assign(n, 0);
 }
 
-std::int32_t Beacons::Heard(const SwarmState& state, const UavGrid& grid, std::size_t i, core::Beacon* out,
-                            int thread) {
+std::int32_t Beacons::Heard(const SwarmState& state, const UavGrid& grid, std::int64_t step, std::size_t i,
+                            core::Beacon* out, int thread) {
   if (!enabled() || state.failed[i]) return 0;
   // the nearest kMaxBeacons, by distance then id (the same for any thread split)
   double d2[core::kMaxBeacons];
   std::int32_t count = 0;
+  std::int64_t fresh = 0;  // beacons sent at the last step: received now
   const double xi = state.x[i], yi = state.y[i], zi = state.z[i];
   grid.ForNeighbours(state, i, kBeaconRangeM, [&](std::size_t j) {
     const Entry& e = heard_[j];
-    if (!e.valid) return;
+    if (e.step < 0) return;
+    if (e.step == step - 1) ++fresh;
     const double dx = state.x[j] - xi, dy = state.y[j] - yi, dz = state.z[j] - zi;
     const double d = dx * dx + dy * dy + dz * dz;
     std::int32_t at = count;
@@ -34,7 +36,7 @@ std::int32_t Beacons::Heard(const SwarmState& state, const UavGrid& grid, std::s
     out[at] = e.beacon;
     if (count < core::kMaxBeacons) ++count;
   });
-  threads_[static_cast<std::size_t>(thread)].delivered += count;
+  threads_[static_cast<std::size_t>(thread)].delivered += fresh;
   return count;
 }
 
@@ -46,7 +48,7 @@ void Beacons::Send(std::int64_t step, std::size_t i, core::Vec3 position, core::
   e.beacon.sender = static_cast<std::uint32_t>(i);
   e.beacon.position = {static_cast<float>(position.x), static_cast<float>(position.y), static_cast<float>(position.z)};
   e.beacon.target = {static_cast<float>(target.x), static_cast<float>(target.y), static_cast<float>(target.z)};
-  e.valid = true;
+  e.step = step;
   sent_now_[i] = 1;
   ++threads_[static_cast<std::size_t>(thread)].sent;
 }

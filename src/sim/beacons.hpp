@@ -27,8 +27,10 @@ class Beacons {
   Beacons(const World& world, int threads);
   bool enabled() const { return world_.beacon_period_steps > 0; }
 
-  // the last beacons heard by UAV i, nearest first (at most core::kMaxBeacons), into out
-  std::int32_t Heard(const SwarmState& state, const UavGrid& grid, std::size_t i, core::Beacon* out, int thread);
+  // the last beacons heard by UAV i at `step`, nearest first (at most core::kMaxBeacons), into
+  // out; counts as delivered each beacon sent at the step before that it hears
+  std::int32_t Heard(const SwarmState& state, const UavGrid& grid, std::int64_t step, std::size_t i,
+                     core::Beacon* out, int thread);
   // UAV i's beacon, when it is due at `step`
   void Send(std::int64_t step, std::size_t i, core::Vec3 position, core::Vec3 target, int thread);
   // after the step: this step's beacons are heard from the next one on
@@ -40,7 +42,7 @@ class Beacons {
  private:
   struct Entry {
     core::Beacon beacon;
-    bool valid = false;
+    std::int64_t step = -1;  // when it was sent (-1: never)
   };
   struct alignas(64) Counters {
     std::int64_t sent = 0;

@@ -217,7 +217,7 @@ void Simulation::SenseThinkIntegrate() {
         if (s.beacons.enabled()) {
           core::Beacon* heard = blk.heard.data() + (i - b) * core::kMaxBeacons;
           input.beacons = heard;
-          input.beacon_count = s.beacons.Heard(st, s.grid, i, heard, thread);
+          input.beacon_count = s.beacons.Heard(st, s.grid, step_, i, heard, thread);
         }
       }
       controller_->Step(world_, static_cast<std::int32_t>(b), static_cast<std::int32_t>(e), in, out);

@@ -12,6 +12,12 @@ namespace triflock::sim {
 
 namespace {
 
+// steps between two events at `hz` (> 0), at least one
+std::int32_t StepsPerPeriod(double hz, double dt) {
+  const double steps = std::round(1.0 / (hz * dt));
+  return static_cast<std::int32_t>(std::clamp(steps, 1.0, 2147483647.0));
+}
+
 std::vector<core::FormationLink> FullLinks(const WorldDef& def) {
   if (!def.swarm.formation.empty() && static_cast<std::int32_t>(def.swarm.formation.size()) != def.swarm.count - 1) {
     throw std::invalid_argument("swarm.formation must list UAVs 1..count-1");
@@ -59,10 +65,7 @@ void FinishWorld(World& w) {
   w.sin_half = std::sin(half);
   w.cos_half = std::cos(half);
   w.max_steps = static_cast<std::int64_t>(std::ceil(def.sim.max_time / def.sim.dt - 1e-9));
-  w.sensor_period_steps =
-      def.sensors.rate_hz <= 0.0
-          ? 1
-          : std::max<std::int32_t>(1, static_cast<std::int32_t>(std::lround(1.0 / (def.sensors.rate_hz * def.sim.dt))));
+  w.sensor_period_steps = def.sensors.rate_hz <= 0.0 ? 1 : StepsPerPeriod(def.sensors.rate_hz, def.sim.dt);
   w.latency_steps = std::max<std::int32_t>(
       1, static_cast<std::int32_t>(std::ceil(def.comms.latency / def.sim.dt - 1e-9)));
   w.uav_cell_m = std::max(def.sensors.range + def.uav.radius, def.swarm.spacing);
@@ -79,10 +82,7 @@ void FinishWorld(World& w) {
   p.arena_max = def.arena.max;
   // beacons: the period, and the separation they keep (two radii, plus a step
   // for each UAV: the neighbour's beacon is up to a period old)
-  w.beacon_period_steps =
-      def.comms.beacon_hz <= 0.0
-          ? 0
-          : std::max<std::int32_t>(1, static_cast<std::int32_t>(std::lround(1.0 / (def.comms.beacon_hz * def.sim.dt))));
+  w.beacon_period_steps = def.comms.beacon_hz <= 0.0 ? 0 : StepsPerPeriod(def.comms.beacon_hz, def.sim.dt);
   p.separation_m = w.beacon_period_steps > 0 ? 2.0 * def.uav.radius + 2.0 * def.planner.step : 0.0;
   const double half_angle = def.swarm.half_angle_deg * core::kPi / 180.0;
   w.slot_offset_of_side[0] = core::SlotOffset(core::Side::kLeft, def.swarm.spacing, half_angle);

@@ -96,49 +96,36 @@ TEST(Trail, WithPlanningMemoryAHeartbeatMovesTheSlotToo) {
   }
 }
 
-TEST(Beacons, AMoveTowardANeighboursWayIsBlocked) {
-  // a leader flying +x with a neighbour hovering 0.3 m ahead, beside the front
-  // cone's view: with its beacon the move is blocked, without it is not
-  for (const bool beacon : {false, true}) {
-    ControllerParams p;
-    p.separation_m = 0.4;
-    Uav u = Uav::Leader({0, 0, 1}, {{5, 0, 1}}, p);
-    Beacon b;
-    b.sender = 7;
-    b.position = {0.3f, 0.0f, 1.0f};
-    b.target = {0.3f, 0.0f, 1.0f};
-    ControllerInput in;
-    in.position = u.state().target;
-    if (beacon) {
-      in.beacons = &b;
-      in.beacon_count = 1;
-    }
-    ControllerOutput out;
-    ControllerStep(u.params(), &u.mutable_state(), in, &out);
-    const std::optional<Dir> move = MoveDir({0, 0, 1}, out.target);
-    if (beacon) {
-      EXPECT_NE(move, Dir::kFront);
-    } else {
-      EXPECT_EQ(move, Dir::kFront);
-    }
+// The first move of a leader at (0, 0, 1) flying to `goal`, with (or without)
+// the beacon of a neighbour hovering at `neighbour`.
+std::optional<Dir> FirstMove(Vec3 goal, Vec3 neighbour, bool beacon) {
+  ControllerParams p;
+  p.separation_m = 0.4;
+  Uav u = Uav::Leader({0, 0, 1}, {goal}, p);
+  Beacon b;
+  b.sender = 7;
+  b.position = {static_cast<float>(neighbour.x), static_cast<float>(neighbour.y), static_cast<float>(neighbour.z)};
+  b.target = b.position;
+  ControllerInput in;
+  in.position = u.state().target;
+  if (beacon) {
+    in.beacons = &b;
+    in.beacon_count = 1;
   }
+  ControllerOutput out;
+  ControllerStep(u.params(), &u.mutable_state(), in, &out);
+  return MoveDir({0, 0, 1}, out.target);
+}
+
+TEST(Beacons, AMoveTowardANeighboursWayIsBlocked) {
+  // a neighbour hovering 0.3 m ahead, beside the front cone's view: with its
+  // beacon the move toward it is blocked, without it is not
+  EXPECT_NE(FirstMove({5, 0, 1}, {0.3, 0, 1}, true), Dir::kFront);
+  EXPECT_EQ(FirstMove({5, 0, 1}, {0.3, 0, 1}, false), Dir::kFront);
 }
 
 TEST(Beacons, MovingAwayFromANeighbourTooCloseIsAllowed) {
-  ControllerParams p;
-  p.separation_m = 0.4;
-  Uav u = Uav::Leader({0, 0, 1}, {{-5, 0, 1}}, p);  // the goal is away from the neighbour
-  Beacon b;
-  b.sender = 7;
-  b.position = {0.2f, 0.0f, 1.0f};
-  b.target = {0.2f, 0.0f, 1.0f};
-  ControllerInput in;
-  in.position = u.state().target;
-  in.beacons = &b;
-  in.beacon_count = 1;
-  ControllerOutput out;
-  ControllerStep(u.params(), &u.mutable_state(), in, &out);
-  EXPECT_EQ(MoveDir({0, 0, 1}, out.target), Dir::kBack);
+  EXPECT_EQ(FirstMove({-5, 0, 1}, {0.2, 0, 1}, true), Dir::kBack);  // the goal is away from it
 }
 
 // A wall across x = 2 (its face at x 1.9) from y = -5 to y = 1.5 (mirrored in

@@ -69,22 +69,19 @@ struct Trail {
   std::uint16_t head = 0;                // ring slot of the next position
   std::uint16_t count = 0;               // positions held, oldest first (at most kTrailPoints)
   std::int16_t cursor = -1;              // while retracing: the position flown to (0 = oldest); -1: not
-  std::int16_t blocked = 0;              // decisions the way to the cursor has been blocked
+  std::int16_t blocked = 0;              // decisions since the retrace last reached a position
   float engaged_m = 0.0f;                // m, Manhattan distance to the slot when the retrace began
   bool anchored = false;
   bool retraced = false;                 // retraced to its end: not again until the leader lays more
   bool final_retraced = false;           // retraced after the dissolve: not again
 };
 
-// Memory the caller owns and hands to one UAV's controller (docs/algorithm.md
-// §12): what it needs beyond ControllerState. None (null): the paper's
-// memoryless rules, exactly.
 // A UAV with a fixed goal whose XY search is blocked whole at its held
 // altitude (boundary following met the arena's faces on both sides) tries the
 // lowest, then the highest altitude it can fly at (docs/algorithm.md §12).
 struct LayerSearch {
   std::int32_t waypoint = -1;  // the goal the flags are for (the waypoint index; -2: after the dissolve)
-  bool face_turned = false;    // following met an arena face and turned round at this altitude
+  bool face_met = false;       // following has met an arena face at this altitude
   std::int8_t face = -1;       // the heading (Dir) that met it
   bool lowest_tried = false;
   bool highest_tried = false;
@@ -99,6 +96,9 @@ struct ReflexMemory {
   std::int16_t decisions = 0;  // decisions it stays blocked
 };
 
+// Memory the caller owns and hands to one UAV's controller (docs/algorithm.md
+// §12): what it needs beyond ControllerState. None (null): the paper's
+// memoryless rules, exactly.
 struct ControllerWorkspace {
   Trail trail;
   LayerSearch layers;
