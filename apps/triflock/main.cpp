@@ -111,10 +111,14 @@ int Run(const RunArgs& args) {
   recorder.Finish(sim, wall, interrupted);
   const auto m = sim.metrics();
   if (!args.quiet) {
-    std::fprintf(stderr, "%s: %s in %.2f s simulated (%.3f s wall), %d UAVs, collisions %lld/%lld -> %s\n",
+    // planning with memory: the UAVs whose goal was proved unreachable, on the same line
+    std::string unreachable;
+    for (std::int32_t id : m.unreachable) unreachable += (unreachable.empty() ? "" : ", ") + std::to_string(id);
+    if (!unreachable.empty()) unreachable = ", goal unreachable for UAV " + unreachable;
+    std::fprintf(stderr, "%s: %s in %.2f s simulated (%.3f s wall), %d UAVs, collisions %lld/%lld%s -> %s\n",
                  def.name.c_str(), interrupted ? "interrupted" : (m.success ? "mission accomplished" : "mission failed"),
                  m.sim_time_s, wall, m.uav_count, static_cast<long long>(m.collisions_uav_obstacle),
-                 static_cast<long long>(m.collisions_uav_uav), dir.string().c_str());
+                 static_cast<long long>(m.collisions_uav_uav), unreachable.c_str(), dir.string().c_str());
   }
   if (interrupted) return kExitInterrupted;
   return m.success ? kExitAccomplished : kExitFailed;

@@ -337,6 +337,21 @@ void TrailRecord(Trail* t, Vec3 p);
 bool TrailStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
                Vec3 at, Vec3 slot, Mode cls, Decision* out);
 
+// ---------------------------------------------------------------- planning map
+// The planning map (plan_map.cpp, docs/algorithm.md §12), in the UAV's ControllerWorkspace.
+inline constexpr std::int32_t kMapStall = 100;        // decisions without progress before the map takes over
+inline constexpr double kMapCellM = 0.5;              // m, a cell's side (rounded to whole lattice steps)
+inline constexpr double kMapWindowM = 4.0;            // m, margin of a window round the UAV and its goal
+inline constexpr int kMapBudget = 160;                // cells expanded a decision
+inline constexpr std::int16_t kMapRest = 300;         // decisions to the reactive rules after the map gave up
+inline constexpr std::int16_t kMapRestNever = 32000;  // ... when no grid fits the workspace
+inline constexpr std::uint32_t kMapMaxDecisions = 6000;  // decisions one engagement may last
+
+// A UAV that plans for itself (not on a slot): true when the map decides this
+// decision (*out), false when the reactive rules do.
+bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,
+             Mode cls, Decision* out);
+
 // ---------------------------------------------------------------- messages
 inline Message MakeMessage(const ControllerParams& params, ControllerState* state, MessageKind kind, Vec3 at) {
   Message m;

@@ -33,6 +33,13 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
     if (TrailStep(params, state, plane, s, at, goal, cls, &d)) return d;
   }
 
+  // planning with memory: a UAV planning for itself whose reactive rules have
+  // stalled descends the distance field of its map
+  if (!is_slot && params.workspace) {
+    Decision d;
+    if (MapStep(params, state, s, at, goal, cls, &d)) return d;
+  }
+
   // a fixed goal that the YZ search (x held) has not got closer to: search the XZ plane
   if (plane.n == 0 && (LeadsTeam(*state) || state->dissolved) && state->stall > kPlaneStall) {
     return StartPlaneFallback(state, at);

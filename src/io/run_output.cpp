@@ -146,6 +146,8 @@ nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bo
   j["time_to_goal_s"] = OptionalNumber(m.time_to_goal_s);
   j["completion_time_s"] = OptionalNumber(m.completion_time_s);
   j["goals_reached"] = m.goals_reached;
+  // planning with memory: the UAVs whose goal was proved unreachable (docs/algorithm.md §12)
+  if (m.planning_memory) j["unreachable"] = m.unreachable;
   j["collisions"] = {{"uav_obstacle", m.collisions_uav_obstacle}, {"uav_uav", m.collisions_uav_uav}};
   j["min_separation_m"] = OptionalNumber(m.min_separation_m);
   j["min_clearance_m"] = m.min_clearance_m;

@@ -23,6 +23,7 @@ constexpr std::uint8_t kSeenNarrow = 1;
 constexpr std::uint8_t kSeenGoal = 2;
 constexpr std::uint8_t kSeenTouching = 4;  // touching an obstacle
 constexpr std::uint8_t kSeenPassage = 8;   // has been in a narrow passage
+constexpr std::uint8_t kSeenUnreachable = 16;  // reported its goal unreachable
 
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point from, Clock::time_point to) { return std::chrono::duration<double>(to - from).count(); }
@@ -204,6 +205,11 @@ void Observer::ObserveBlock(const SwarmState& state, SensingHints& hints, std::s
       ++s.repairs;
       events.push_back({now, static_cast<std::int32_t>(i), leader, Event::Type::kRepair, mode});
     }
+    if ((flags & kFlagUnreachable) && !(w.seen & kSeenUnreachable) && !fallen) {
+      w.seen |= kSeenUnreachable;
+      s.unreachable.push_back(static_cast<std::int32_t>(i));
+      events.push_back({now, static_cast<std::int32_t>(i), -1, Event::Type::kGoalUnreachable, mode});
+    }
     if ((flags & kFlagGoal) && !(w.seen & kSeenGoal) && !fallen) {
       w.seen |= kSeenGoal;
       ++s.reached;
@@ -243,6 +249,7 @@ void Observer::Merge(const SwarmState& state, std::int64_t step, double min_sep2
     followers += s.followers;
     reached_count_ += s.reached;
     repairs_ += s.repairs;
+    unreachable_.insert(unreachable_.end(), s.unreachable.begin(), s.unreachable.end());
     passage_uavs_ += s.passage_uavs;
     if (s.narrow) {
       if (narrow_first_ < 0) narrow_first_ = step;
@@ -278,6 +285,24 @@ void Observer::Merge(const SwarmState& state, std::int64_t step, double min_sep2
   summary_.formation_error_rms_m = followers > 0 ? std::sqrt(formation_sq / static_cast<double>(followers)) : 0.0;
   summary_.formation_error_max_m = formation_max;
   if (!completion_time_ && reached_count_ == world_.count - state.failed_count) completion_time_ = t;
+  if (!unreachable_.empty() && !ended_) ended_ = NothingMoreHappens(state);
+}
+
+bool Observer::NothingMoreHappens(const SwarmState& state) const {
+  // (a serial pass, only once some goal was proved unreachable) a team whose
+  // leader cannot reach the team goal never dissolves: its followers are stranded
+  std::vector<std::uint8_t> stranded(static_cast<std::size_t>(world_.team_count()), 0);
+  for (std::size_t i = 0; i < watch_.size(); ++i) {
+    if ((watch_[i].seen & kSeenUnreachable) && state.leader[i] < 0 && !(state.flags[i] & kFlagDissolved)) {
+      stranded[static_cast<std::size_t>(world_.team_of[i])] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < watch_.size(); ++i) {
+    const bool done = (watch_[i].seen & (kSeenGoal | kSeenUnreachable)) || state.failed[i] ||
+                      (stranded[static_cast<std::size_t>(world_.team_of[i])] && !(state.flags[i] & kFlagDissolved));
+    if (!done) return false;
+  }
+  return true;
 }
 
 void Observer::Fill(const SwarmState& state, Metrics& m) const {
@@ -314,6 +339,9 @@ void Observer::Fill(const SwarmState& state, Metrics& m) const {
   if (m.passage_uavs >= 2 && last > first) m.passage_flow_uavs_per_s = m.passage_uavs / (last - first);
   m.goals_reached = reached_count_;
   m.repairs = repairs_;
+  m.planning_memory = world_.def.planner.memory_kib > 0;
+  m.unreachable = unreachable_;
+  std::sort(m.unreachable.begin(), m.unreachable.end());
 }
 
 }  // namespace triflock::sim

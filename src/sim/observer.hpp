@@ -39,6 +39,9 @@ class Observer {
   const std::vector<Event>& events() const { return events_; }
   const StepSummary& summary() const { return summary_; }
   bool completed() const { return completion_time_.has_value(); }
+  // every UAV is at its goal, failed, proved its goal unreachable or follows
+  // a team leader that did: nothing more will happen (docs/algorithm.md §12)
+  bool ended() const { return ended_; }
   // every surviving UAV at its goal, no collision
   bool MissionAccomplished(const SwarmState& state) const {
     return reached_count_ == world_.count - state.failed_count && collisions_obstacle_ == 0 && collisions_uav_ == 0;
@@ -57,6 +60,7 @@ class Observer {
     std::int64_t followers = 0;
     std::int32_t reached = 0;
     std::int32_t repairs = 0;
+    std::vector<std::int32_t> unreachable;  // UAVs reporting an unreachable goal for the first time
     double min_clearance = 0.0;      // m, to the arena's faces
     double min_box_d2 = 0.0;         // m^2, to the boxes
     double formation_max2 = 0.0;     // m^2
@@ -68,6 +72,7 @@ class Observer {
   void ObserveBlock(const SwarmState& state, SensingHints& hints, std::size_t block, std::int64_t step, Thread& s,
                     std::vector<Event>& events);
   void Merge(const SwarmState& state, std::int64_t step, double min_sep2, bool parallel);
+  bool NothingMoreHappens(const SwarmState& state) const;
 
   const World& world_;
   std::vector<double> path_length_;
@@ -100,6 +105,8 @@ class Observer {
   std::vector<std::uint8_t> team_at_goal_;   // per team
   std::int32_t reached_count_ = 0;
   std::int32_t repairs_ = 0;
+  std::vector<std::int32_t> unreachable_;     // in the order reported (ties by id)
+  bool ended_ = false;
   std::vector<Thread> threads_;               // one per thread, merged in thread (= UAV id) order
   StepSummary summary_;
   std::vector<Event> events_;

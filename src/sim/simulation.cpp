@@ -150,7 +150,7 @@ void Simulation::Step() {
   s.grid.Build(s.state, step_);
   s.grid.SweepPairs(s.pool, s.state, s.hints);
   s.observer.Observe(s.pool, s.state, s.grid, s.hints, step_, s.radio.sent_last_step());
-  if (s.observer.completed() || step_ >= world_.max_steps) finished_ = true;
+  if (s.observer.completed() || s.observer.ended() || step_ >= world_.max_steps) finished_ = true;
 
   PhaseSeconds total;
   total.index = s.grid.build_seconds();
@@ -233,7 +233,8 @@ void Simulation::SenseThinkIntegrate() {
         }
         st.mode[i] = o.mode;
         st.flags[i] = static_cast<std::uint8_t>((o.in_narrow ? kFlagNarrow : 0) | (o.goal_reached ? kFlagGoal : 0) |
-                                                (o.dissolved ? kFlagDissolved : 0) | (o.repaired ? kFlagRepaired : 0));
+                                                (o.dissolved ? kFlagDissolved : 0) | (o.repaired ? kFlagRepaired : 0) |
+                                                (o.goal_unreachable ? kFlagUnreachable : 0));
         if (o.leader != st.leader[i]) {
           // a repair: the slot relative to the new leader (World::SlotOffset)
           st.leader[i] = o.leader;

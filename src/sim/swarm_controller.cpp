@@ -10,7 +10,12 @@ void EpbhaSwarm::Init(const World& world) {
     core::ControllerInit(params, world.Start(i), &states_[static_cast<std::size_t>(i)]);
   }
   workspaces_.clear();
-  if (world.def.planner.memory_kib > 0) workspaces_.resize(static_cast<std::size_t>(world.count));
+  maps_.clear();
+  map_words_ = static_cast<std::uint32_t>(world.def.planner.memory_kib) * 512u;
+  if (world.def.planner.memory_kib > 0) {
+    workspaces_.resize(static_cast<std::size_t>(world.count));
+    maps_.resize(static_cast<std::size_t>(world.count));
+  }
 }
 
 void EpbhaSwarm::Step(const World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
@@ -22,6 +27,13 @@ void EpbhaSwarm::Step(const World& world, std::int32_t begin, std::int32_t end, 
     world.PatchParams(i, &params);
     params.workspace = workspaces_.empty() ? nullptr : &workspaces_[static_cast<std::size_t>(i)];
     core::ControllerStep(params, &states_[static_cast<std::size_t>(i)], inputs[k], &outputs[k]);
+    if (outputs[k].wants_map) {
+      // first need: this UAV's own words (its range's thread alone touches them)
+      auto& words = maps_[static_cast<std::size_t>(i)];
+      words = std::make_unique<std::uint16_t[]>(map_words_);  // zeroed
+      params.workspace->map.words = words.get();
+      params.workspace->map.word_count = map_words_;
+    }
   }
 }
 

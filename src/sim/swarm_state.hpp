@@ -17,6 +17,7 @@ constexpr std::uint8_t kFlagNarrow = 1;
 constexpr std::uint8_t kFlagGoal = 2;
 constexpr std::uint8_t kFlagDissolved = 4;
 constexpr std::uint8_t kFlagRepaired = 8;
+constexpr std::uint8_t kFlagUnreachable = 16;  // the planning map proved the goal unreachable
 // slot_side: the slot of a follower is neither side's offset of the plan
 constexpr std::uint8_t kSlotFromPlan = 2;
 // failed: failed at an earlier step, or failing at this one

@@ -30,12 +30,13 @@ struct Event {
     kNarrowExit,
     kFailure,           // a UAV failed (faults.uav_failures)
     kRepair,            // a follower re-attached to another leader, or was promoted (other = new leader)
+    kGoalUnreachable,   // a UAV's planning map proved its goal unreachable (docs/algorithm.md §12)
   };
   // the types' names in events.jsonl, in the enum's order
-  static constexpr std::array<const char*, 10> kTypeNames = {
-      "mode",          "waypoint",      "team_goal",   "goal_reached", "collision_obstacle",
-      "collision_uav", "narrow_enter",  "narrow_exit", "failure",      "repair"};
-  static_assert(static_cast<std::size_t>(Type::kRepair) + 1 == kTypeNames.size(), "a name for every type");
+  static constexpr std::array<const char*, 11> kTypeNames = {
+      "mode",         "waypoint",    "team_goal", "goal_reached", "collision_obstacle", "collision_uav",
+      "narrow_enter", "narrow_exit", "failure",   "repair",       "goal_unreachable"};
+  static_assert(static_cast<std::size_t>(Type::kGoalUnreachable) + 1 == kTypeNames.size(), "a name for every type");
   // 16 bytes: a swarm-wide mode change is one event per UAV
   std::int32_t step = 0;    // the step whose time() it happened at
   std::int32_t uav = 0;
@@ -75,6 +76,8 @@ struct Metrics {
   std::int32_t uav_failures = 0;        // UAVs that failed in flight
   std::int32_t repairs = 0;             // re-attachments and promotions after failures
   std::int64_t readings_dropped = 0;    // sensor readings lost to faults.sensor_dropout
+  bool planning_memory = false;         // planner.memory_kib > 0: metrics.json lists `unreachable`
+  std::vector<std::int32_t> unreachable;  // UAVs whose planning map proved their goal unreachable, by id
 };
 
 // Per-step values of the swarm as a whole (timeseries.csv, report charts).

@@ -41,6 +41,10 @@ class EpbhaSwarm final : public SwarmController {
   std::vector<core::ControllerState> states_;
   // planning with memory (docs/algorithm.md §12): one workspace a UAV, empty when memoryless
   std::vector<core::ControllerWorkspace> workspaces_;
+  // each UAV's planning map words, allocated when its controller first asks
+  // (ControllerOutput::wants_map): memory_kib KiB for the few that stall
+  std::vector<std::unique_ptr<std::uint16_t[]>> maps_;
+  std::uint32_t map_words_ = 0;
 };
 
 std::unique_ptr<SwarmController> MakeEpbhaSwarm();

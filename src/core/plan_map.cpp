@@ -1,0 +1,430 @@
+// The planning map (docs/algorithm.md §12): a UAV that plans for itself and
+// whose reactive rules have stalled records the cells its sensors see
+// occupied on a coarse grid over the arena and descends a breadth-first
+// distance field from its goal, searched a bounded number of cells a decision
+// while it hovers. A search that exhausts the whole arena twice (the marks
+// forgotten in between) proves the goal unreachable.
+//
+// Layout of PlanMap::words: a nibble a cell (bits 0-1 the distance from the
+// goal cell mod 3, 3: not reached; bit 2 marked occupied; bit 3 suspected
+// occupied: a column above and below a cell seen beside), then the ring of
+// marked cells, then the search queue (cell indices, 16 bits each).
+//
+// Two tiers of search: the first counts suspected cells as occupied (walls
+// and pillars stand on the floor: the way round them is at the same
+// altitude, as boundary following finds it), the second only marked ones
+// (over a partition, through a ceiling); only the second proves anything.
+#include "controller_internal.hpp"
+
+namespace triflock::core::detail {
+
+namespace {
+
+constexpr std::uint8_t kSearchIdle = 0;     // a search must start
+constexpr std::uint8_t kSearchRunning = 1;  // expanding, kMapBudget cells a decision
+constexpr std::uint8_t kSearchReady = 2;    // the UAV's cell is reached: descend the field
+constexpr std::uint8_t kUnreached = 3;
+constexpr std::uint8_t kMarked = 4;
+constexpr std::uint8_t kSuspect = 8;
+constexpr std::uint32_t kMaxCells = 65535;  // cell indices are 16 bits
+
+std::uint8_t Nibble(const PlanMap& m, std::uint32_t k) {
+  return static_cast<std::uint8_t>((m.words[k >> 2] >> ((k & 3u) * 4u)) & 0xFu);
+}
+void SetNibble(PlanMap& m, std::uint32_t k, std::uint8_t v) {
+  const unsigned shift = (k & 3u) * 4u;
+  const unsigned w = m.words[k >> 2];
+  m.words[k >> 2] = static_cast<std::uint16_t>((w & ~(0xFu << shift)) | (unsigned{v} << shift));
+}
+std::uint8_t Label(const PlanMap& m, std::uint32_t k) { return Nibble(m, k) & 3u; }
+bool Marked(const PlanMap& m, std::uint32_t k) { return (Nibble(m, k) & kMarked) != 0; }
+
+double CellM(const PlanMap& m) { return static_cast<double>(m.cell_m); }
+
+// The cell holding p (-1: outside the grid); `clamp`: the nearest cell instead.
+std::int32_t CellOf(const PlanMap& m, Vec3 p, bool clamp) {
+  std::int32_t index[3];
+  for (int a = 0; a < 3; ++a) {
+    const double u = (p[a] - static_cast<double>(m.origin[a])) / CellM(m);
+    std::int32_t i = static_cast<std::int32_t>(u + (u >= 0.0 ? 0.5 : -0.5));
+    if (i < 0 || i >= m.n[a]) {
+      if (!clamp) return -1;
+      i = i < 0 ? 0 : m.n[a] - 1;
+    }
+    index[a] = i;
+  }
+  return (index[2] * m.n[1] + index[1]) * m.n[0] + index[0];
+}
+
+Vec3 CentreOf(const PlanMap& m, std::uint32_t k) {
+  const std::uint32_t x = k % m.n[0];
+  const std::uint32_t y = (k / m.n[0]) % m.n[1];
+  const std::uint32_t z = k / (std::uint32_t{m.n[0]} * m.n[1]);
+  return {static_cast<double>(m.origin[0]) + x * CellM(m), static_cast<double>(m.origin[1]) + y * CellM(m),
+          static_cast<double>(m.origin[2]) + z * CellM(m)};
+}
+
+// The neighbour of cell k in direction d (-1: off the grid).
+std::int32_t Neighbour(const PlanMap& m, std::uint32_t k, Dir d) {
+  const std::uint32_t nx = m.n[0];
+  const std::uint32_t nxy = nx * m.n[1];
+  const std::uint32_t x = k % nx;
+  const std::uint32_t y = (k / nx) % m.n[1];
+  const std::uint32_t z = k / nxy;
+  switch (d) {
+    case Dir::kFront: return x + 1 < nx ? static_cast<std::int32_t>(k + 1) : -1;
+    case Dir::kBack: return x > 0 ? static_cast<std::int32_t>(k - 1) : -1;
+    case Dir::kLeft: return y + 1u < m.n[1] ? static_cast<std::int32_t>(k + nx) : -1;
+    case Dir::kRight: return y > 0 ? static_cast<std::int32_t>(k - nx) : -1;
+    case Dir::kTop: return z + 1u < m.n[2] ? static_cast<std::int32_t>(k + nxy) : -1;
+    case Dir::kBottom: return z > 0 ? static_cast<std::int32_t>(k - nxy) : -1;
+  }
+  return -1;
+}
+
+// Lays the grid over [lo, hi] with cells of `k` lattice steps, its centres
+// on the UAV's lattice (so it can stand on them); false when it does not fit.
+bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec3 hi, int k) {
+  const double c = k * params.step_m;
+  std::uint32_t count = 1;
+  for (int a = 0; a < 3; ++a) {
+    if (hi[a] < lo[a]) return false;
+    const double below = at[a] - lo[a];
+    // whole cells from the UAV's coordinate down to lo (negative: it is below lo)
+    double f = below / c;
+    f = f >= 0.0 ? static_cast<double>(static_cast<std::int64_t>(f + kEps))
+                 : -static_cast<double>(static_cast<std::int64_t>(-f + 1.0 - kEps));
+    const double origin = at[a] - f * c;
+    const double span = (hi[a] - origin) / c;
+    if (span < 0.0 || span > 65534.0) return false;
+    const auto n = static_cast<std::uint32_t>(span + kEps) + 1u;
+    m.origin[a] = static_cast<float>(origin);
+    m.n[a] = static_cast<std::uint16_t>(n);
+    count *= n;
+    if (count > kMaxCells) return false;
+  }
+  const std::uint32_t nibble_words = (count + 3u) / 4u;
+  // a search's frontier is two shells of cells, a small part of a grid
+  const std::uint32_t ring = count / 16u > 64u ? count / 16u : 64u;
+  const std::uint32_t queue_min = count / 10u > 64u ? count / 10u : 64u;
+  if (nibble_words + ring + queue_min > m.word_count) return false;
+  m.cell_m = static_cast<float>(c);
+  m.ring_at = nibble_words;
+  m.ring_cap = ring;
+  m.queue_at = nibble_words + ring;
+  m.queue_cap = m.word_count - m.queue_at;
+  m.ring_head = m.ring_count = 0;
+  for (std::uint32_t w = 0; w < nibble_words; ++w) m.words[w] = 0x3333u;  // no distance, nothing marked
+  return true;
+}
+
+void SetBits(PlanMap& m, std::uint32_t k, std::uint8_t bits) {
+  SetNibble(m, k, static_cast<std::uint8_t>(Nibble(m, k) | bits));
+}
+void ClearBits(PlanMap& m, std::uint32_t k, std::uint8_t bits) {
+  SetNibble(m, k, static_cast<std::uint8_t>(Nibble(m, k) & ~bits));
+}
+
+// The grid: the whole arena in kMapCellM cells if it fits, else a window
+// round the UAV and its goal, in coarser cells if need be. Cell centres keep
+// kMapFaceM from the arena's faces.
+bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
+  const double face = params.clearance_m + params.step_m;
+  const Vec3 lo = params.arena_min + Vec3{face, face, face};
+  const Vec3 hi = params.arena_max - Vec3{face, face, face};
+  int k = static_cast<int>(kMapCellM / params.step_m + 0.5);
+  if (k < 1) k = 1;
+  m.n[0] = m.n[1] = m.n[2] = 0;
+  for (int whole = k; whole <= k + k / 5; ++whole) {  // the whole arena, in cells up to a fifth larger
+    if (TryLayOut(params, m, at, lo, hi, whole)) {
+      m.whole_arena = true;
+      return true;
+    }
+  }
+  m.whole_arena = false;
+  Vec3 wlo, whi;
+  for (int a = 0; a < 3; ++a) {
+    wlo[a] = (at[a] < goal[a] ? at[a] : goal[a]) - kMapWindowM;
+    whi[a] = (at[a] > goal[a] ? at[a] : goal[a]) + kMapWindowM;
+    wlo[a] = wlo[a] < lo[a] ? lo[a] : wlo[a];
+    whi[a] = whi[a] > hi[a] ? hi[a] : whi[a];
+  }
+  for (int coarse = k; coarse <= 64 * k; coarse += k) {
+    if (TryLayOut(params, m, at, wlo, whi, coarse)) return true;
+  }
+  m.n[0] = m.n[1] = m.n[2] = 0;
+  return false;
+}
+
+void ForgetMarks(PlanMap& m) {
+  for (std::uint32_t j = 0; j < m.ring_count; ++j) ClearBits(m, m.words[m.ring_at + j], kMarked);
+  m.ring_head = m.ring_count = 0;
+  for (std::uint32_t w = 0; w < m.ring_at; ++w) m.words[w] = static_cast<std::uint16_t>(m.words[w] & 0x7777u);
+}
+
+void Mark(PlanMap& m, std::uint32_t k) {
+  if (Marked(m, k)) return;
+  if (m.ring_count == m.ring_cap) {  // full: the oldest mark is forgotten
+    ClearBits(m, m.words[m.ring_at + m.ring_head], kMarked);
+  } else {
+    ++m.ring_count;
+  }
+  m.words[m.ring_at + m.ring_head] = static_cast<std::uint16_t>(k);
+  m.ring_head = (m.ring_head + 1u) % m.ring_cap;
+  SetBits(m, k, kMarked);
+  if (static_cast<std::int32_t>(k) == m.next) m.next = -1;
+}
+
+// The column of cell k, all but k itself, is suspected occupied.
+void Suspect(PlanMap& m, std::uint32_t k) {
+  const std::uint32_t nxy = std::uint32_t{m.n[0]} * m.n[1];
+  for (std::uint32_t j = k % nxy; j < nxy * m.n[2]; j += nxy) {
+    if (j != k) SetBits(m, j, kSuspect);
+  }
+}
+
+// Every active reading marks the cell just behind what it saw (the UAV's own
+// cell never: then the next one that way), and one beside the UAV has its
+// column suspected. A reading counts only while the UAV is within a step of
+// its cell's centre across the reading: a cone seen from a cell's edge
+// reaches into the next cell over and would close a gap of two cells. The
+// UAV's own cell, and a neighbour no sensor sees anything toward, are seen
+// free: no longer suspected.
+void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& s, Vec3 at, std::uint32_t own,
+                  std::uint32_t goal) {
+  ClearBits(m, own, kSuspect);
+  const Vec3 centre = CentreOf(m, own);
+  for (int d = 0; d < kDirCount; ++d) {
+    const Dir dir = static_cast<Dir>(d);
+    if (!s.active[d]) {
+      const std::int32_t j = Neighbour(m, own, dir);
+      if (j >= 0) ClearBits(m, static_cast<std::uint32_t>(j), kSuspect);
+      continue;
+    }
+    bool centred = true;
+    for (int a = 0; a < 3; ++a) {
+      if (a != AxisOf(dir) && Abs(at[a] - centre[a]) > params.step_m + kEps) centred = false;
+    }
+    if (!centred) continue;
+    std::int32_t k = CellOf(m, at + (s.reading[d] + 0.5 * params.step_m) * UnitOf(dir), false);
+    if (k == static_cast<std::int32_t>(own)) k = Neighbour(m, own, dir);
+    if (k < 0 || k == static_cast<std::int32_t>(goal)) continue;
+    if (!Marked(m, static_cast<std::uint32_t>(k)) && AxisOf(dir) != 2) Suspect(m, static_cast<std::uint32_t>(k));
+    Mark(m, static_cast<std::uint32_t>(k));
+  }
+}
+
+// A new breadth-first search from the goal cell (a decision of its own: it
+// clears every cell's distance).
+void StartSearch(PlanMap& m, std::uint32_t goal, std::uint8_t tier) {
+  m.tier = tier;
+  const std::uint32_t nibble_words = m.ring_at;
+  for (std::uint32_t w = 0; w < nibble_words; ++w) m.words[w] = static_cast<std::uint16_t>(m.words[w] | 0x3333u);
+  SetNibble(m, goal, 0);  // distance 0, never marked or suspected
+  m.words[m.queue_at] = static_cast<std::uint16_t>(goal);
+  m.queue_head = 0;
+  m.queue_tail = 1;
+  m.next = -1;
+  m.search = kSearchRunning;
+}
+
+enum class SearchResult : std::uint8_t { kRunning, kFound, kNoPath, kOverflow };
+
+// Expands at most `budget` cells. The UAV's own cell is reached even when it is marked.
+SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
+  if (Label(m, own) != kUnreached) return SearchResult::kFound;
+  const std::uint8_t occupied = m.tier == 0 ? kMarked | kSuspect : kMarked;
+  for (; budget > 0 && m.queue_head != m.queue_tail; --budget) {
+    const std::uint32_t k = m.words[m.queue_at + m.queue_head % m.queue_cap];
+    ++m.queue_head;
+    const auto next_label = static_cast<std::uint8_t>((Label(m, k) + 1u) % 3u);
+    for (int d = 0; d < kDirCount; ++d) {
+      const std::int32_t j = Neighbour(m, k, static_cast<Dir>(d));
+      if (j < 0) continue;
+      const auto u = static_cast<std::uint32_t>(j);
+      const std::uint8_t v = Nibble(m, u);
+      if ((v & 3u) != kUnreached) continue;
+      if (u == own) {
+        SetNibble(m, u, next_label);  // its own cell is where it is, whatever was marked there
+        return SearchResult::kFound;
+      }
+      if (v & occupied) continue;
+      if (m.queue_tail - m.queue_head >= m.queue_cap) return SearchResult::kOverflow;
+      SetNibble(m, u, static_cast<std::uint8_t>((v & ~kUnreached) | next_label));
+      m.words[m.queue_at + m.queue_tail % m.queue_cap] = static_cast<std::uint16_t>(u);
+      ++m.queue_tail;
+    }
+  }
+  return m.queue_head == m.queue_tail ? SearchResult::kNoPath : SearchResult::kRunning;
+}
+
+// The neighbour one cell nearer the goal, in the weights' order (the heaviest
+// axis first, as the greedy descent reduces it first): -1 when none is free.
+std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uint32_t own) {
+  const std::uint8_t lower = static_cast<std::uint8_t>((Label(m, own) + 2u) % 3u);
+  const std::uint8_t occupied = m.tier == 0 ? kMarked | kSuspect : kMarked;
+  int axes[3] = {0, 1, 2};
+  for (int i = 1; i < 3; ++i) {  // stable sort by weight, heaviest first
+    for (int j = i; j > 0 && params.weights[axes[j]] > params.weights[axes[j - 1]]; --j) {
+      const int t = axes[j];
+      axes[j] = axes[j - 1];
+      axes[j - 1] = t;
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    const Dir d = DirOf(axes[i / 2], i % 2 == 0);
+    const std::int32_t j = Neighbour(m, own, d);
+    if (j < 0) continue;
+    const std::uint8_t v = Nibble(m, static_cast<std::uint32_t>(j));
+    if (!(v & occupied) && (v & 3u) == lower) return j;
+  }
+  return -1;
+}
+
+// The free axis move toward p that has the most of its way left (an axis
+// counts while more than half a step is left); false when none.
+bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 p, Dir* dir) {
+  double longest = 0.5 * params.step_m + kEps;
+  bool found = false;
+  for (int a = 0; a < 3; ++a) {
+    const double left = p[a] - at[a];
+    const Dir d = DirOf(a, left > 0.0);
+    if (Abs(left) > longest && !Blocked(s, d)) {
+      longest = Abs(left);
+      *dir = d;
+      found = true;
+    }
+  }
+  return found;
+}
+
+bool OnCentre(const ControllerParams& params, Vec3 at, Vec3 p) {
+  for (int a = 0; a < 3; ++a) {
+    if (Abs(p[a] - at[a]) > 0.5 * params.step_m + kEps) return false;
+  }
+  return true;
+}
+
+// The map hands the decisions back to the reactive rules, which start
+// counting their progress afresh.
+void Disengage(ControllerState* state, PlanMap& m, std::int16_t rest) {
+  m.engaged = false;
+  m.next = -1;
+  m.rest = rest;
+  state->stall = 0;
+  state->best_cost = 1e300;
+  state->hold_z = state->target.z;  // the phases hold where the map left it
+  state->hold_x = state->target.x;
+  ResetManeuver(state);
+}
+
+}  // namespace
+
+bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,
+             Mode cls, Decision* out) {
+  PlanMap& m = params.workspace->map;
+  if (m.unreachable) {
+    *out = Hover(Mode::kWait);
+    return true;
+  }
+  const float left_m = static_cast<float>(Abs(goal.x - at.x) + Abs(goal.y - at.y) + Abs(goal.z - at.z));
+  const Vec3 goal_f{static_cast<float>(goal.x), static_cast<float>(goal.y), static_cast<float>(goal.z)};
+  if (!(Vec3{m.goal[0], m.goal[1], m.goal[2]} == goal_f)) {  // a new goal: a new field
+    m.goal[0] = static_cast<float>(goal.x);
+    m.goal[1] = static_cast<float>(goal.y);
+    m.goal[2] = static_cast<float>(goal.z);
+    m.best_m = left_m;
+    m.search = kSearchIdle;
+    m.failures = 0;
+  }
+  if (!m.engaged) {
+    m.best_m = left_m < m.best_m ? left_m : m.best_m;
+    if (m.rest > 0) {
+      --m.rest;
+      return false;
+    }
+    if (state->stall < kMapStall) return false;
+    if (!m.words) {
+      m.wants = true;  // the caller hands the words over before the next tick
+      return false;
+    }
+    m.wants = false;
+    if (m.n[0] == 0 && !LayOut(params, m, at, goal)) {
+      m.rest = kMapRestNever;  // too little memory for any grid: the reactive rules fly
+      return false;
+    }
+    m.engaged = true;
+    m.decisions = 0;
+    m.failures = 0;
+    m.search = kSearchIdle;
+    ResetManeuver(state);
+  }
+  ++m.decisions;
+  const auto own = static_cast<std::uint32_t>(CellOf(m, at, true));
+  const auto goal_cell = static_cast<std::uint32_t>(CellOf(m, goal, true));
+  MarkReadings(params, m, s, at, own, goal_cell);
+  // two cells nearer the goal than the reactive rules ever came, or in the
+  // goal's cell: they fly on (a fine lattice passes gaps a cell closes)
+  if (own == goal_cell || static_cast<double>(left_m) < static_cast<double>(m.best_m) - 2.0 * CellM(m)) {
+    Disengage(state, m, 0);
+    return false;
+  }
+  if (m.decisions > kMapMaxDecisions) {
+    Disengage(state, m, kMapRest);
+    return false;
+  }
+
+  if (m.search == kSearchReady && Label(m, own) != kUnreached) {
+    for (int tries = 0; tries < kDirCount + 1; ++tries) {
+      if (m.next >= 0 && OnCentre(params, at, CentreOf(m, static_cast<std::uint32_t>(m.next)))) m.next = -1;
+      if (m.next < 0) m.next = Downhill(params, m, own);
+      if (m.next < 0) break;
+      Dir dir = Dir::kFront;
+      if (MoveToward(params, s, at, CentreOf(m, static_cast<std::uint32_t>(m.next)), &dir)) {
+        *out = Move(dir, cls);
+        return true;
+      }
+      if (m.next == static_cast<std::int32_t>(goal_cell)) {
+        Disengage(state, m, 0);  // the way into the goal's cell is blocked: the reactive rules try
+        return false;
+      }
+      Mark(m, static_cast<std::uint32_t>(m.next));  // the sensors block the way there
+    }
+    m.search = kSearchIdle;  // no free way down the field: search again
+  }
+
+  if (m.search != kSearchRunning) {
+    StartSearch(m, goal_cell, 0);
+    *out = Hover(cls);
+    return true;
+  }
+  switch (RunSearch(m, own, kMapBudget)) {
+    case SearchResult::kRunning: break;
+    case SearchResult::kFound: m.search = kSearchReady; break;
+    case SearchResult::kOverflow:
+      Disengage(state, m, kMapRest);
+      return false;
+    case SearchResult::kNoPath:
+      if (m.tier == 0) {  // no way at this altitude: over or under what was seen
+        StartSearch(m, goal_cell, 1);
+        break;
+      }
+      ++m.failures;
+      if (!m.whole_arena) {
+        Disengage(state, m, kMapRest);  // a window proves nothing: the reactive rules fly on
+        return false;
+      }
+      if (m.failures >= 2) {
+        m.unreachable = true;  // twice, with the marks forgotten in between
+        *out = Hover(Mode::kWait);
+        return true;
+      }
+      ForgetMarks(m);  // a mark may have been another UAV: map again
+      m.search = kSearchIdle;
+      break;
+  }
+  *out = Hover(cls);
+  return true;
+}
+
+}  // namespace triflock::core::detail
