@@ -264,7 +264,11 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
   const std::uint8_t lower = static_cast<std::uint8_t>((Label(m, own) + 2u) % 3u);
   const std::uint8_t occupied = m.tier == 0 ? kMarked | kSuspect : kMarked;
   int axes[3] = {0, 1, 2};
-  for (int i = 1; i < 3; ++i) {  // stable sort by weight, heaviest first
+  if (m.tier == 1) {  // over or under: the altitude first
+    axes[0] = 2;
+    axes[2] = 0;
+  }
+  for (int i = m.tier == 1 ? 2 : 1; i < 3; ++i) {  // stable sort by weight, heaviest first
     for (int j = i; j > 0 && params.weights[axes[j]] > params.weights[axes[j - 1]]; --j) {
       const int t = axes[j];
       axes[j] = axes[j - 1];
