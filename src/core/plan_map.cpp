@@ -135,7 +135,7 @@ bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
   int k = static_cast<int>(kMapCellM / params.step_m + 0.5);
   if (k < 1) k = 1;
   m.n[0] = m.n[1] = m.n[2] = 0;
-  for (int whole = k; whole <= k + k / 5; ++whole) {  // the whole arena, in cells up to a fifth larger
+  for (int whole = k; whole <= 2 * k; ++whole) {  // the whole arena, in cells up to twice as large
     if (TryLayOut(params, m, at, lo, hi, whole)) {
       m.whole_arena = true;
       return true;
@@ -415,7 +415,8 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       }
       ++m.failures;
       if (!m.whole_arena) {
-        Disengage(state, m, kMapRest);  // a window proves nothing: the reactive rules fly on
+        m.n[0] = 0;  // a window proves nothing: the reactive rules fly on, a new window next time
+        Disengage(state, m, kMapRest);
         return false;
       }
       if (m.failures >= 2) {
