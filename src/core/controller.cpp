@@ -293,8 +293,8 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
   out.in_narrow = state->in_narrow;
   out.dissolved = state->dissolved;
   out.goal_reached = state->goal_reached;
-  out.wants_map = params.workspace && params.workspace->map.wants && !params.workspace->map.words;
-  out.goal_unreachable = params.workspace && params.workspace->map.unreachable;
+  out.wants_map = params.workspace && params.workspace->map.wants && !params.workspace->map.plan;
+  out.goal_unreachable = params.workspace && params.workspace->map.plan && params.workspace->map.plan->unreachable;
 }
 
 }  // namespace triflock::core

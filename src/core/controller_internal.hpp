@@ -346,6 +346,7 @@ inline constexpr int kMapBudget = 160;                // cells expanded a decisi
 inline constexpr std::int16_t kMapRest = 300;         // decisions to the reactive rules after the map gave up
 inline constexpr std::int16_t kMapRestNever = 32000;  // ... when no grid fits the workspace
 inline constexpr std::uint32_t kMapMaxDecisions = 6000;  // decisions one engagement may last
+inline constexpr std::int16_t kMapHold = 25;          // decisions to wait for a cell flown through to clear
 
 // A UAV that plans for itself (not on a slot): true when the map decides this
 // decision (*out), false when the reactive rules do.

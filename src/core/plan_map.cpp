@@ -7,8 +7,10 @@
 //
 // Layout of PlanMap::words: a nibble a cell (bits 0-1 the distance from the
 // goal cell mod 3, 3: not reached; bit 2 marked occupied; bit 3 suspected
-// occupied: a column above and below a cell seen beside), then the ring of
-// marked cells, then the search queue (cell indices, 16 bits each).
+// occupied: a column above and below a cell seen beside), then a bit a cell
+// for the cells the UAV has flown through (free whatever a reading later
+// marks there: another UAV), then the ring of marked cells, then the search
+// queue (cell indices, 16 bits each).
 //
 // Two tiers of search: the first counts suspected cells as occupied (walls
 // and pillars stand on the floor: the way round them is at the same
@@ -104,18 +106,27 @@ bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec
     if (count > kMaxCells) return false;
   }
   const std::uint32_t nibble_words = (count + 3u) / 4u;
+  const std::uint32_t visited_words = (count + 15u) / 16u;
   // a search's frontier is two shells of cells, a small part of a grid
   const std::uint32_t ring = count / 16u > 64u ? count / 16u : 64u;
   const std::uint32_t queue_min = count / 10u > 64u ? count / 10u : 64u;
-  if (nibble_words + ring + queue_min > m.word_count) return false;
+  if (nibble_words + visited_words + ring + queue_min > m.word_count) return false;
   m.cell_m = static_cast<float>(c);
-  m.ring_at = nibble_words;
+  m.visited_at = nibble_words;
+  m.ring_at = nibble_words + visited_words;
   m.ring_cap = ring;
-  m.queue_at = nibble_words + ring;
+  m.queue_at = m.ring_at + ring;
   m.queue_cap = m.word_count - m.queue_at;
   m.ring_head = m.ring_count = 0;
   for (std::uint32_t w = 0; w < nibble_words; ++w) m.words[w] = 0x3333u;  // no distance, nothing marked
+  for (std::uint32_t w = 0; w < visited_words; ++w) m.words[m.visited_at + w] = 0;
   return true;
+}
+
+bool Visited(const PlanMap& m, std::uint32_t k) { return (m.words[m.visited_at + (k >> 4)] >> (k & 15u)) & 1u; }
+void SetVisited(PlanMap& m, std::uint32_t k, bool on) {
+  std::uint16_t& w = m.words[m.visited_at + (k >> 4)];
+  w = static_cast<std::uint16_t>(on ? (w | (1u << (k & 15u))) : (w & ~(1u << (k & 15u))));
 }
 
 void SetBits(PlanMap& m, std::uint32_t k, std::uint8_t bits) {
@@ -159,7 +170,7 @@ bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
 void ForgetMarks(PlanMap& m) {
   for (std::uint32_t j = 0; j < m.ring_count; ++j) ClearBits(m, m.words[m.ring_at + j], kMarked);
   m.ring_head = m.ring_count = 0;
-  for (std::uint32_t w = 0; w < m.ring_at; ++w) m.words[w] = static_cast<std::uint16_t>(m.words[w] & 0x7777u);
+  for (std::uint32_t w = 0; w < m.visited_at; ++w) m.words[w] = static_cast<std::uint16_t>(m.words[w] & 0x7777u);
 }
 
 void Mark(PlanMap& m, std::uint32_t k) {
@@ -193,6 +204,7 @@ void Suspect(PlanMap& m, std::uint32_t k) {
 void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& s, Vec3 at, std::uint32_t own,
                   std::uint32_t goal) {
   ClearBits(m, own, kSuspect);
+  SetVisited(m, own, true);
   const Vec3 centre = CentreOf(m, own);
   for (int d = 0; d < kDirCount; ++d) {
     const Dir dir = static_cast<Dir>(d);
@@ -208,7 +220,7 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
     if (!centred) continue;
     std::int32_t k = CellOf(m, at + (s.reading[d] + 0.5 * params.step_m) * UnitOf(dir), false);
     if (k == static_cast<std::int32_t>(own)) k = Neighbour(m, own, dir);
-    if (k < 0 || k == static_cast<std::int32_t>(goal)) continue;
+    if (k < 0 || k == static_cast<std::int32_t>(goal) || Visited(m, static_cast<std::uint32_t>(k))) continue;
     if (!Marked(m, static_cast<std::uint32_t>(k)) && AxisOf(dir) != 2) Suspect(m, static_cast<std::uint32_t>(k));
     Mark(m, static_cast<std::uint32_t>(k));
   }
@@ -218,7 +230,7 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
 // clears every cell's distance).
 void StartSearch(PlanMap& m, std::uint32_t goal, std::uint8_t tier) {
   m.tier = tier;
-  const std::uint32_t nibble_words = m.ring_at;
+  const std::uint32_t nibble_words = m.visited_at;
   for (std::uint32_t w = 0; w < nibble_words; ++w) m.words[w] = static_cast<std::uint16_t>(m.words[w] | 0x3333u);
   SetNibble(m, goal, 0);  // distance 0, never marked or suspected
   m.words[m.queue_at] = static_cast<std::uint16_t>(goal);
@@ -248,7 +260,7 @@ SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
         SetNibble(m, u, next_label);  // its own cell is where it is, whatever was marked there
         return SearchResult::kFound;
       }
-      if (v & occupied) continue;
+      if ((v & occupied) && !Visited(m, u)) continue;
       if (m.queue_tail - m.queue_head >= m.queue_cap) return SearchResult::kOverflow;
       SetNibble(m, u, static_cast<std::uint8_t>((v & ~kUnreached) | next_label));
       m.words[m.queue_at + m.queue_tail % m.queue_cap] = static_cast<std::uint16_t>(u);
@@ -280,7 +292,7 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
     const std::int32_t j = Neighbour(m, own, d);
     if (j < 0) continue;
     const std::uint8_t v = Nibble(m, static_cast<std::uint32_t>(j));
-    if (!(v & occupied) && (v & 3u) == lower) return j;
+    if ((!(v & occupied) || Visited(m, static_cast<std::uint32_t>(j))) && (v & 3u) == lower) return j;
   }
   return -1;
 }
@@ -311,10 +323,11 @@ bool OnCentre(const ControllerParams& params, Vec3 at, Vec3 p) {
 
 // The map hands the decisions back to the reactive rules, which start
 // counting their progress afresh.
-void Disengage(ControllerState* state, PlanMap& m, std::int16_t rest) {
+void Disengage(ControllerState* state, PlanMapLink& link, std::int16_t rest) {
+  PlanMap& m = *link.plan;
   m.engaged = false;
   m.next = -1;
-  m.rest = rest;
+  link.rest = rest;
   state->stall = 0;
   state->best_cost = 1e300;
   state->hold_z = state->target.z;  // the phases hold where the map left it
@@ -326,35 +339,34 @@ void Disengage(ControllerState* state, PlanMap& m, std::int16_t rest) {
 
 bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,
              Mode cls, Decision* out) {
-  PlanMap& m = params.workspace->map;
-  if (m.unreachable) {
+  PlanMapLink& link = params.workspace->map;
+  if (link.plan && link.plan->unreachable) {
     *out = Hover(Mode::kWait);
     return true;
   }
   const float left_m = static_cast<float>(Abs(goal.x - at.x) + Abs(goal.y - at.y) + Abs(goal.z - at.z));
   const Vec3 goal_f{static_cast<float>(goal.x), static_cast<float>(goal.y), static_cast<float>(goal.z)};
-  if (!(Vec3{m.goal[0], m.goal[1], m.goal[2]} == goal_f)) {  // a new goal: a new field
-    m.goal[0] = static_cast<float>(goal.x);
-    m.goal[1] = static_cast<float>(goal.y);
-    m.goal[2] = static_cast<float>(goal.z);
-    m.best_m = left_m;
-    m.search = kSearchIdle;
-    m.failures = 0;
+  if (!(Vec3{link.goal[0], link.goal[1], link.goal[2]} == goal_f)) {  // a new goal
+    link.goal[0] = static_cast<float>(goal.x);
+    link.goal[1] = static_cast<float>(goal.y);
+    link.goal[2] = static_cast<float>(goal.z);
+    link.best_m = left_m;
   }
-  if (!m.engaged) {
-    m.best_m = left_m < m.best_m ? left_m : m.best_m;
-    if (m.rest > 0) {
-      --m.rest;
+  if (!link.plan || !link.plan->engaged) {
+    link.best_m = left_m < link.best_m ? left_m : link.best_m;
+    if (link.rest > 0) {
+      --link.rest;
       return false;
     }
     if (state->stall < kMapStall) return false;
-    if (!m.words) {
-      m.wants = true;  // the caller hands the words over before the next tick
+    if (!link.plan) {
+      link.wants = true;  // the caller hands the map over before the next tick
       return false;
     }
-    m.wants = false;
+    link.wants = false;
+    PlanMap& m = *link.plan;
     if (m.n[0] == 0 && !LayOut(params, m, at, goal)) {
-      m.rest = kMapRestNever;  // too little memory for any grid: the reactive rules fly
+      link.rest = kMapRestNever;  // too little memory for any grid: the reactive rules fly
       return false;
     }
     m.engaged = true;
@@ -363,18 +375,26 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     m.search = kSearchIdle;
     ResetManeuver(state);
   }
+  PlanMap& m = *link.plan;
+  if (!(Vec3{m.goal[0], m.goal[1], m.goal[2]} == goal_f)) {  // a new goal: a new field
+    m.goal[0] = link.goal[0];
+    m.goal[1] = link.goal[1];
+    m.goal[2] = link.goal[2];
+    m.search = kSearchIdle;
+    m.failures = 0;
+  }
   ++m.decisions;
   const auto own = static_cast<std::uint32_t>(CellOf(m, at, true));
   const auto goal_cell = static_cast<std::uint32_t>(CellOf(m, goal, true));
   MarkReadings(params, m, s, at, own, goal_cell);
   // two cells nearer the goal than the reactive rules ever came, or in the
   // goal's cell: they fly on (a fine lattice passes gaps a cell closes)
-  if (own == goal_cell || static_cast<double>(left_m) < static_cast<double>(m.best_m) - 2.0 * CellM(m)) {
-    Disengage(state, m, 0);
+  if (own == goal_cell || static_cast<double>(left_m) < static_cast<double>(link.best_m) - 2.0 * CellM(m)) {
+    Disengage(state, link, 0);
     return false;
   }
   if (m.decisions > kMapMaxDecisions) {
-    Disengage(state, m, kMapRest);
+    Disengage(state, link, kMapRest);
     return false;
   }
 
@@ -385,14 +405,22 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       if (m.next < 0) break;
       Dir dir = Dir::kFront;
       if (MoveToward(params, s, at, CentreOf(m, static_cast<std::uint32_t>(m.next)), &dir)) {
+        m.held = 0;
         *out = Move(dir, cls);
         return true;
       }
       if (m.next == static_cast<std::int32_t>(goal_cell)) {
-        Disengage(state, m, 0);  // the way into the goal's cell is blocked: the reactive rules try
+        Disengage(state, link, 0);  // the way into the goal's cell is blocked: the reactive rules try
         return false;
       }
-      Mark(m, static_cast<std::uint32_t>(m.next));  // the sensors block the way there
+      const auto next = static_cast<std::uint32_t>(m.next);
+      if (Visited(m, next) && ++m.held <= kMapHold) {
+        *out = Hover(cls);  // flown through before: something that moves is in the way
+        return true;
+      }
+      m.held = 0;
+      SetVisited(m, next, false);
+      Mark(m, next);  // the sensors block the way there
     }
     m.search = kSearchIdle;  // no free way down the field: search again
   }
@@ -406,7 +434,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     case SearchResult::kRunning: break;
     case SearchResult::kFound: m.search = kSearchReady; break;
     case SearchResult::kOverflow:
-      Disengage(state, m, kMapRest);
+      Disengage(state, link, kMapRest);
       return false;
     case SearchResult::kNoPath:
       if (m.tier == 0) {  // no way at this altitude: over or under what was seen
@@ -416,7 +444,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       ++m.failures;
       if (!m.whole_arena) {
         m.n[0] = 0;  // a window proves nothing: the reactive rules fly on, a new window next time
-        Disengage(state, m, kMapRest);
+        Disengage(state, link, kMapRest);
         return false;
       }
       if (m.failures >= 2) {

@@ -29,10 +29,12 @@ void EpbhaSwarm::Step(const World& world, std::int32_t begin, std::int32_t end, 
     core::ControllerStep(params, &states_[static_cast<std::size_t>(i)], inputs[k], &outputs[k]);
     if (outputs[k].wants_map) {
       // first need: this UAV's own words (its range's thread alone touches them)
-      auto& words = maps_[static_cast<std::size_t>(i)];
-      words = std::make_unique<std::uint16_t[]>(map_words_);  // zeroed
-      params.workspace->map.words = words.get();
-      params.workspace->map.word_count = map_words_;
+      auto& block = maps_[static_cast<std::size_t>(i)];
+      block = std::make_unique<MapBlock>();
+      block->words = std::make_unique<std::uint16_t[]>(map_words_);  // zeroed
+      block->plan.words = block->words.get();
+      block->plan.word_count = map_words_;
+      params.workspace->map.plan = &block->plan;
     }
   }
 }

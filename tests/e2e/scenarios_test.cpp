@@ -342,6 +342,59 @@ TEST(Scenarios, CeilingOpeningOffsetInXIsFoundByTheXzFallback) {
   EXPECT_TRUE(leader_out_of_plane);
 }
 
+// Planning map (docs/algorithm.md §12): a goal sealed in a box. The leader's
+// map records the faces, a search over the whole arena finds no way twice,
+// the UAV hovers and reports goal_unreachable; the run ends at once, exit 1,
+// and the summary line names the UAV. The paper's rules circle until max_time.
+TEST(Scenarios, SealedGoalIsReportedUnreachableLongBeforeMaxTime) {
+  const fs::path dir = FreshDir("sealed-goal");
+  const Result r = RunCli("run " + Scenario("sealed-goal").string() + " -o " + dir.string());
+  EXPECT_EQ(r.exit_code, 1) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("goal unreachable for UAV 0"), std::string::npos) << r.stderr_text;
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_FALSE(m["success"].get<bool>());
+  EXPECT_EQ(m["unreachable"], nlohmann::json::array({0}));
+  EXPECT_LT(m["sim_time_s"].get<double>(), 300.0);  // max_time is 600 s
+  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
+  EXPECT_NE(ReadText(dir / "events.jsonl").find(R"("type":"goal_unreachable","uav":0)"), std::string::npos);
+
+  // a team: the followers of an unreachable leader are stranded, the run ends too
+  const fs::path team = FreshDir("sealed-goal-team");
+  const Result t = RunCli("run " + Scenario("sealed-goal").string() + " -o " + team.string() +
+                          " --quiet --set swarm.count=5");
+  EXPECT_EQ(t.exit_code, 1);
+  const auto mt = ReadJson(team / "metrics.json");
+  EXPECT_EQ(mt["unreachable"], nlohmann::json::array({0}));
+  EXPECT_LT(mt["sim_time_s"].get<double>(), 300.0);
+
+  // memoryless: no map, nothing is proved, the run lasts until max_time
+  const fs::path without = FreshDir("sealed-goal-memoryless");
+  const Result r0 = RunCli("run " + Scenario("sealed-goal").string() + " -o " + without.string() +
+                           " --quiet --set planner.memory_kib=0");
+  EXPECT_EQ(r0.exit_code, 1);
+  const auto m0 = ReadJson(without / "metrics.json");
+  EXPECT_FALSE(m0.contains("unreachable"));
+  EXPECT_DOUBLE_EQ(m0["sim_time_s"].get<double>(), 600.0);
+}
+
+// Planning map (docs/algorithm.md §12): the way on is up through one of a
+// ceiling's openings, behind the wall that closes its lower level. The
+// paper's rules follow that wall until max_time; the map's second tier (over
+// or under what was seen) explores the ceiling and finds an opening.
+TEST(Scenarios, CeilingOpeningsAreFoundByThePlanningMap) {
+  ExpectAccomplished("ceiling-openings", 3);
+  double max_z = 0;
+  for (const Row& row : ReadTrajectory(Flown("ceiling-openings") / "trajectory.csv")) {
+    if (row.id == 0) max_z = std::max(max_z, row.z);
+  }
+  EXPECT_GT(max_z, 1.95);  // above the ceiling's top
+  const fs::path without = FreshDir("ceiling-openings-memoryless");
+  const Result r0 = RunCli("run " + Scenario("ceiling-openings").string() + " -o " + without.string() +
+                           " --quiet --set planner.memory_kib=0");
+  EXPECT_EQ(r0.exit_code, 1);
+  EXPECT_TRUE(ReadJson(without / "metrics.json")["time_to_goal_s"].is_null());
+}
+
 TEST(Scenarios, PartitionMediumPassesOver) {
   ExpectAccomplished("partition-medium", 5);
   const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");

@@ -102,16 +102,16 @@ struct ReflexMemory {
 // distance field from its goal (free-space assumption: a cell not seen
 // occupied is free), a few hundred cells of search a decision. The cells, the
 // search queue and the ring of marks (oldest forgotten) live in `words`,
-// caller-owned 16-bit words handed over on first need
-// (ControllerOutput::wants_map); this header is the rest.
+// caller-owned 16-bit words; this header is the rest. Both are handed over on
+// first need (ControllerOutput::wants_map, PlanMapLink).
 struct PlanMap {
   std::uint16_t* words = nullptr;  // caller-owned, zeroed when handed over; null: not yet
   std::uint32_t word_count = 0;
   float origin[3] = {0, 0, 0};     // m, world frame: the centre of cell (0, 0, 0), on the UAV's lattice
   float cell_m = 0.0f;             // m, a cell's side (a whole number of lattice steps)
   float goal[3] = {0, 0, 0};       // m, the goal the distance field is for
-  float best_m = 0.0f;             // m, the least Manhattan distance to `goal` flown so far
   std::uint16_t n[3] = {0, 0, 0};  // cells along x, y, z (0: not laid out yet)
+  std::uint32_t visited_at = 0;    // words: where the bits of the cells flown through start
   std::uint32_t ring_at = 0;       // words: where the ring of marked cells starts
   std::uint32_t ring_cap = 0;      // marks held at most (then the oldest is forgotten)
   std::uint32_t ring_head = 0;     // slot of the next mark
@@ -125,8 +125,7 @@ struct PlanMap {
   std::uint8_t search = 0;         // kSearch* (plan_map.cpp)
   std::uint8_t tier = 0;           // 0: suspected cells count as occupied; 1: only marked ones
   std::uint8_t failures = 0;       // searches that found no way since the map took over
-  std::int16_t rest = 0;           // decisions left to the reactive rules after a search gave up
-  bool wants = false;              // asks the caller for `words`
+  std::int16_t held = 0;           // decisions hovering before a cell flown through counts as occupied
   bool engaged = false;            // the map decides the moves
   bool whole_arena = false;        // the grid covers the whole arena (a failed search proves something)
   bool unreachable = false;        // the goal is proved unreachable: hover
@@ -135,11 +134,20 @@ struct PlanMap {
 // Memory the caller owns and hands to one UAV's controller (docs/algorithm.md
 // §12): what it needs beyond ControllerState. None (null): the paper's
 // memoryless rules, exactly.
+// What every UAV with a workspace keeps of the planning map before it has one.
+struct PlanMapLink {
+  PlanMap* plan = nullptr;      // caller-owned, with its words; null until handed over
+  float goal[3] = {0, 0, 0};    // m, the goal best_m is for
+  float best_m = 0.0f;          // m, the least Manhattan distance to `goal` flown so far
+  std::int16_t rest = 0;        // decisions left to the reactive rules after the map gave up
+  bool wants = false;           // asks the caller for `plan`
+};
+
 struct ControllerWorkspace {
   Trail trail;
   LayerSearch layers;
   ReflexMemory reflex;
-  PlanMap map;
+  PlanMapLink map;
 };
 
 // Fixed parameters of one UAV's controller; the controller never mutates them.
@@ -314,7 +322,7 @@ struct ControllerOutput {
   std::int32_t leader = -1;   // the UAV followed now (-1: leads the team); its slot: SlotOffsetNow
   bool repaired = false;      // re-attached or promoted this tick
   // planning with memory (docs/algorithm.md §12)
-  bool wants_map = false;         // hand over workspace->map.words (memory_kib KiB, zeroed) before the next tick
+  bool wants_map = false;         // hand over workspace->map.plan (its words memory_kib KiB, zeroed) before the next tick
   bool goal_unreachable = false;  // the map proved this UAV's goal unreachable: it hovers
 };
 

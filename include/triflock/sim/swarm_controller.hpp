@@ -41,9 +41,13 @@ class EpbhaSwarm final : public SwarmController {
   std::vector<core::ControllerState> states_;
   // planning with memory (docs/algorithm.md §12): one workspace a UAV, empty when memoryless
   std::vector<core::ControllerWorkspace> workspaces_;
-  // each UAV's planning map words, allocated when its controller first asks
+  // each UAV's planning map, allocated when its controller first asks
   // (ControllerOutput::wants_map): memory_kib KiB for the few that stall
-  std::vector<std::unique_ptr<std::uint16_t[]>> maps_;
+  struct MapBlock {
+    core::PlanMap plan;
+    std::unique_ptr<std::uint16_t[]> words;
+  };
+  std::vector<std::unique_ptr<MapBlock>> maps_;
   std::uint32_t map_words_ = 0;
 };
 
