@@ -27,6 +27,9 @@ struct Decision {
   std::vector<core::Message> inbox;
   // planning memory (docs/algorithm.md §12): the workspace before the tick, when there is one
   std::shared_ptr<const core::ControllerWorkspace> workspace;
+  // ... and its planning map with the map's words, once it has one
+  std::shared_ptr<const core::PlanMap> plan;
+  std::shared_ptr<const std::vector<std::uint16_t>> words;
 };
 
 // The paper's controller on every UAV, keeping a copy of each deciding tick.
@@ -36,6 +39,10 @@ class RecordingSwarm final : public sim::SwarmController {
   void Init(const sim::World& world) override {
     states_.resize(static_cast<std::size_t>(world.count));
     workspaces_.assign(world.def.planner.memory_kib > 0 ? static_cast<std::size_t>(world.count) : 0, {});
+    plans_.clear();
+    plans_.resize(workspaces_.size());
+    words_.assign(workspaces_.size(), {});
+    map_words_ = static_cast<std::uint32_t>(world.def.planner.memory_kib) * 512u;
     for (std::int32_t i = 0; i < world.count; ++i) {
       core::ControllerInit(world.Params(i), world.starts[static_cast<std::size_t>(i)],
                            &states_[static_cast<std::size_t>(i)]);
@@ -51,10 +58,27 @@ class RecordingSwarm final : public sim::SwarmController {
       core::ControllerState& state = states_[static_cast<std::size_t>(i)];
       const core::ControllerState before = state;
       const core::ControllerWorkspace ws_before = ws ? *ws : core::ControllerWorkspace{};
+      const bool planned = ws && ws->map.plan;
+      const core::PlanMap plan_before = planned ? *ws->map.plan : core::PlanMap{};
+      std::vector<std::uint16_t> words_before;
+      if (planned) words_before = words_[static_cast<std::size_t>(i)];
       core::ControllerStep(params, &state, inputs[k], &outputs[k]);
+      if (outputs[k].wants_map) {  // first need, as sim::EpbhaSwarm hands it over
+        auto& plan = plans_[static_cast<std::size_t>(i)];
+        auto& words = words_[static_cast<std::size_t>(i)];
+        plan = std::make_unique<core::PlanMap>();
+        words.assign(map_words_, 0);
+        plan->words = words.data();
+        plan->word_count = map_words_;
+        ws->map.plan = plan.get();
+      }
       if (!outputs[k].decided) continue;
-      Decision d{params, before, inputs[k], {}, nullptr};
+      Decision d{params, before, inputs[k], {}, nullptr, nullptr, nullptr};
       if (ws) d.workspace = std::make_shared<const core::ControllerWorkspace>(ws_before);
+      if (planned) {
+        d.plan = std::make_shared<const core::PlanMap>(plan_before);
+        d.words = std::make_shared<const std::vector<std::uint16_t>>(std::move(words_before));
+      }
       d.inbox.assign(inputs[k].inbox, inputs[k].inbox + inputs[k].inbox_count);
       out_->push_back(std::move(d));
     }
@@ -65,6 +89,9 @@ class RecordingSwarm final : public sim::SwarmController {
   std::vector<Decision>* out_;
   std::vector<core::ControllerState> states_;
   std::vector<core::ControllerWorkspace> workspaces_;
+  std::vector<std::unique_ptr<core::PlanMap>> plans_;
+  std::vector<std::vector<std::uint16_t>> words_;
+  std::uint32_t map_words_ = 0;
 };
 
 }  // namespace
@@ -95,6 +122,12 @@ int main(int argc, char** argv) {
       core::ControllerState state = d.state;
       core::ControllerWorkspace workspace = d.workspace ? *d.workspace : core::ControllerWorkspace{};
       d.params.workspace = d.workspace ? &workspace : nullptr;
+      core::PlanMap plan = d.plan ? *d.plan : core::PlanMap{};
+      std::vector<std::uint16_t> words = d.words ? *d.words : std::vector<std::uint16_t>{};
+      if (d.plan) {
+        plan.words = words.data();
+        workspace.map.plan = &plan;
+      }
       d.input.inbox = d.inbox.data();
       core::ControllerStep(d.params, &state, d.input, &out);
       CALLGRIND_DUMP_STATS;

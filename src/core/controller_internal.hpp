@@ -342,7 +342,7 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
 inline constexpr std::int32_t kMapStall = 100;        // decisions without progress before the map takes over
 inline constexpr double kMapCellM = 0.5;              // m, a cell's side (rounded to whole lattice steps)
 inline constexpr double kMapWindowM = 4.0;            // m, margin of a window round the UAV and its goal
-inline constexpr int kMapBudget = 160;                // cells expanded a decision
+inline constexpr int kMapBudget = 64;                // cells expanded a decision
 inline constexpr std::int16_t kMapRest = 300;         // decisions to the reactive rules after the map gave up
 inline constexpr std::int16_t kMapRestNever = 32000;  // ... when no grid fits the workspace
 inline constexpr std::uint32_t kMapMaxDecisions = 6000;  // decisions one engagement may last

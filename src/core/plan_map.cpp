@@ -25,6 +25,7 @@ namespace {
 constexpr std::uint8_t kSearchIdle = 0;     // a search must start
 constexpr std::uint8_t kSearchRunning = 1;  // expanding, kMapBudget cells a decision
 constexpr std::uint8_t kSearchReady = 2;    // the UAV's cell is reached: descend the field
+constexpr std::uint8_t kSearchForget = 3;   // forget the marks, then search anew
 constexpr std::uint8_t kUnreached = 3;
 constexpr std::uint8_t kMarked = 4;
 constexpr std::uint8_t kSuspect = 8;
@@ -167,10 +168,11 @@ bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
   return false;
 }
 
-void ForgetMarks(PlanMap& m) {
-  for (std::uint32_t j = 0; j < m.ring_count; ++j) ClearBits(m, m.words[m.ring_at + j], kMarked);
+void ForgetMarks(PlanMap& m) {  // and the suspicions
   m.ring_head = m.ring_count = 0;
-  for (std::uint32_t w = 0; w < m.visited_at; ++w) m.words[w] = static_cast<std::uint16_t>(m.words[w] & 0x7777u);
+  std::uint16_t* const words = m.words;  // (a store may alias the header: locals)
+  const std::uint32_t nibble_words = m.visited_at;
+  for (std::uint32_t w = 0; w < nibble_words; ++w) words[w] = static_cast<std::uint16_t>(words[w] & 0x3333u);
 }
 
 void Mark(PlanMap& m, std::uint32_t k) {
@@ -230,8 +232,9 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
 // clears every cell's distance).
 void StartSearch(PlanMap& m, std::uint32_t goal, std::uint8_t tier) {
   m.tier = tier;
+  std::uint16_t* const words = m.words;  // (a store may alias the header: locals)
   const std::uint32_t nibble_words = m.visited_at;
-  for (std::uint32_t w = 0; w < nibble_words; ++w) m.words[w] = static_cast<std::uint16_t>(m.words[w] | 0x3333u);
+  for (std::uint32_t w = 0; w < nibble_words; ++w) words[w] = static_cast<std::uint16_t>(words[w] | 0x3333u);
   SetNibble(m, goal, 0);  // distance 0, never marked or suspected
   m.words[m.queue_at] = static_cast<std::uint16_t>(goal);
   m.queue_head = 0;
@@ -242,32 +245,62 @@ void StartSearch(PlanMap& m, std::uint32_t goal, std::uint8_t tier) {
 
 enum class SearchResult : std::uint8_t { kRunning, kFound, kNoPath, kOverflow };
 
-// Expands at most `budget` cells. The UAV's own cell is reached even when it is marked.
+// Expands at most `budget` cells. The UAV's own cell is reached even when it
+// is marked; a cell flown through is free whatever is marked there. (Each
+// expansion decodes its cell once: a decision's instructions are bounded by
+// kMapBudget expansions, docs/algorithm.md §12.)
 SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
   if (Label(m, own) != kUnreached) return SearchResult::kFound;
-  const std::uint8_t occupied = m.tier == 0 ? kMarked | kSuspect : kMarked;
-  for (; budget > 0 && m.queue_head != m.queue_tail; --budget) {
-    const std::uint32_t k = m.words[m.queue_at + m.queue_head % m.queue_cap];
-    ++m.queue_head;
-    const auto next_label = static_cast<std::uint8_t>((Label(m, k) + 1u) % 3u);
-    for (int d = 0; d < kDirCount; ++d) {
-      const std::int32_t j = Neighbour(m, k, static_cast<Dir>(d));
-      if (j < 0) continue;
-      const auto u = static_cast<std::uint32_t>(j);
-      const std::uint8_t v = Nibble(m, u);
+  // locals: a store into the words may alias the header's 16-bit fields, so
+  // the loop reads none of them
+  std::uint16_t* const words = m.words;
+  const std::uint16_t* const visited = m.words + m.visited_at;
+  std::uint16_t* const queue = m.words + m.queue_at;
+  const std::uint32_t cap = m.queue_cap;
+  std::uint32_t head = m.queue_head;
+  std::uint32_t tail = m.queue_tail;
+  const unsigned occupied = m.tier == 0 ? kMarked | kSuspect : kMarked;
+  const std::uint32_t nx = m.n[0];
+  const std::uint32_t ny = m.n[1];
+  const std::uint32_t nz = m.n[2];
+  const std::uint32_t nxy = nx * ny;
+  SearchResult result = SearchResult::kRunning;
+  for (; budget > 0 && head != tail && result == SearchResult::kRunning; --budget) {
+    const std::uint32_t k = queue[head % cap];
+    ++head;
+    const unsigned next_label = (((words[k >> 2] >> ((k & 3u) * 4u)) & 3u) + 1u) % 3u;
+    const std::uint32_t x = k % nx;
+    const std::uint32_t yz = k / nx;
+    const std::uint32_t y = yz % ny;
+    const std::uint32_t z = yz / ny;
+    const std::uint32_t around[kDirCount] = {x + 1 < nx ? k + 1 : k, x > 0 ? k - 1 : k,
+                                             y + 1 < ny ? k + nx : k, y > 0 ? k - nx : k,
+                                             z + 1 < nz ? k + nxy : k, z > 0 ? k - nxy : k};
+    for (std::uint32_t u : around) {
+      if (u == k) continue;  // off the grid
+      const unsigned shift = (u & 3u) * 4u;
+      const unsigned w = words[u >> 2];
+      const unsigned v = (w >> shift) & 0xFu;
       if ((v & 3u) != kUnreached) continue;
-      if (u == own) {
-        SetNibble(m, u, next_label);  // its own cell is where it is, whatever was marked there
-        return SearchResult::kFound;
+      const bool flown = (visited[u >> 4] >> (u & 15u)) & 1u;
+      if (u != own && (v & occupied) && !flown) continue;
+      if (u != own && tail - head >= cap) {
+        result = SearchResult::kOverflow;
+        break;
       }
-      if ((v & occupied) && !Visited(m, u)) continue;
-      if (m.queue_tail - m.queue_head >= m.queue_cap) return SearchResult::kOverflow;
-      SetNibble(m, u, static_cast<std::uint8_t>((v & ~kUnreached) | next_label));
-      m.words[m.queue_at + m.queue_tail % m.queue_cap] = static_cast<std::uint16_t>(u);
-      ++m.queue_tail;
+      words[u >> 2] = static_cast<std::uint16_t>((w & ~(3u << shift)) | (next_label << shift));
+      if (u == own) {  // its own cell is where it is, whatever was marked there
+        result = SearchResult::kFound;
+        break;
+      }
+      queue[tail % cap] = static_cast<std::uint16_t>(u);
+      ++tail;
     }
   }
-  return m.queue_head == m.queue_tail ? SearchResult::kNoPath : SearchResult::kRunning;
+  m.queue_head = head;
+  m.queue_tail = tail;
+  if (result == SearchResult::kRunning && head == tail) result = SearchResult::kNoPath;
+  return result;
 }
 
 // The neighbour one cell nearer the goal, in the weights' order (the heaviest
@@ -373,6 +406,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     m.decisions = 0;
     m.failures = 0;
     m.search = kSearchIdle;
+    m.tier = 0;
     ResetManeuver(state);
   }
   PlanMap& m = *link.plan;
@@ -381,6 +415,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     m.goal[1] = link.goal[1];
     m.goal[2] = link.goal[2];
     m.search = kSearchIdle;
+    m.tier = 0;
     m.failures = 0;
   }
   ++m.decisions;
@@ -423,10 +458,14 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       Mark(m, next);  // the sensors block the way there
     }
     m.search = kSearchIdle;  // no free way down the field: search again
+    m.tier = 0;
   }
 
   if (m.search != kSearchRunning) {
-    StartSearch(m, goal_cell, 0);
+    // a decision of its own: clearing the distances (and forgetting the marks)
+    // costs as much as a budget of expansions
+    if (m.search == kSearchForget) ForgetMarks(m);
+    StartSearch(m, goal_cell, m.tier);
     *out = Hover(cls);
     return true;
   }
@@ -438,7 +477,8 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       return false;
     case SearchResult::kNoPath:
       if (m.tier == 0) {  // no way at this altitude: over or under what was seen
-        StartSearch(m, goal_cell, 1);
+        m.tier = 1;
+        m.search = kSearchIdle;
         break;
       }
       ++m.failures;
@@ -452,8 +492,8 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
         *out = Hover(Mode::kWait);
         return true;
       }
-      ForgetMarks(m);  // a mark may have been another UAV: map again
-      m.search = kSearchIdle;
+      m.search = kSearchForget;  // a mark may have been another UAV: map again
+      m.tier = 0;
       break;
   }
   *out = Hover(cls);
