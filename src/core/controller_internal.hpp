@@ -348,6 +348,24 @@ inline constexpr std::int16_t kMapRestNever = 32000;  // ... when no grid fits t
 inline constexpr std::uint32_t kMapMaxDecisions = 6000;  // decisions one engagement may last
 inline constexpr std::int16_t kMapHold = 25;          // decisions to wait for a cell flown through to clear
 
+// The axis move toward `to` that is free and goes furthest (an axis counts
+// while more than half a step of it is left); false when none (the trail and
+// the map fly to points this way).
+inline bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
+  double longest = 0.5 * params.step_m + kEps;
+  bool found = false;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double left = to[axis] - at[axis];
+    const Dir d = DirOf(axis, left > 0.0);
+    if (Abs(left) > longest && !Blocked(s, d)) {
+      longest = Abs(left);
+      *dir = d;
+      found = true;
+    }
+  }
+  return found;
+}
+
 // A UAV that plans for itself (not on a slot): true when the map decides this
 // decision (*out), false when the reactive rules do.
 bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,

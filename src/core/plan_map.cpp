@@ -330,23 +330,6 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
   return -1;
 }
 
-// The free axis move toward p that has the most of its way left (an axis
-// counts while more than half a step is left); false when none.
-bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 p, Dir* dir) {
-  double longest = 0.5 * params.step_m + kEps;
-  bool found = false;
-  for (int a = 0; a < 3; ++a) {
-    const double left = p[a] - at[a];
-    const Dir d = DirOf(a, left > 0.0);
-    if (Abs(left) > longest && !Blocked(s, d)) {
-      longest = Abs(left);
-      *dir = d;
-      found = true;
-    }
-  }
-  return found;
-}
-
 bool OnCentre(const ControllerParams& params, Vec3 at, Vec3 p) {
   for (int a = 0; a < 3; ++a) {
     if (Abs(p[a] - at[a]) > 0.5 * params.step_m + kEps) return false;

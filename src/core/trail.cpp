@@ -23,23 +23,6 @@ double Distance2(Vec3 a, Vec3 b) {
   return Dot(d, d);
 }
 
-// The axis move toward `to` that is free and goes furthest (an axis counts
-// while more than half a step of it is left).
-bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
-  double longest = 0.5 * params.step_m + kEps;
-  bool found = false;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double left = to[axis] - at[axis];
-    const Dir d = DirOf(axis, left > 0.0);
-    if (Abs(left) > longest && !Blocked(s, d)) {
-      longest = Abs(left);
-      *dir = d;
-      found = true;
-    }
-  }
-  return found;
-}
-
 // At the position, as near as this UAV's lattice comes: within half a step on
 // every axis, or within a step where the sensors block the last move (the
 // leader's lattice is offset from this UAV's, and the leader may have stood
