@@ -339,7 +339,7 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
 
 // ---------------------------------------------------------------- planning map
 // The planning map (plan_map.cpp, docs/algorithm.md §12), in the UAV's ControllerWorkspace.
-inline constexpr std::int32_t kMapStall = 100;        // decisions without progress before the map takes over
+inline constexpr std::int32_t kMapStall = 50;        // decisions without progress before the map takes over
 inline constexpr double kMapCellM = 0.5;              // m, a cell's side (rounded to whole lattice steps)
 inline constexpr double kMapWindowM = 4.0;            // m, margin of a window round the UAV and its goal
 inline constexpr int kMapBudget = 64;                // cells expanded a decision
