@@ -137,9 +137,9 @@ void ClearBits(PlanMap& m, std::uint32_t k, std::uint8_t bits) {
   SetNibble(m, k, static_cast<std::uint8_t>(Nibble(m, k) & ~bits));
 }
 
-// The grid: the whole arena in kMapCellM cells if it fits, else a window
-// round the UAV and its goal, in coarser cells if need be. Cell centres keep
-// kMapFaceM from the arena's faces.
+// The grid: the whole arena in kMapCellM cells if it fits (up to twice as
+// large), else a window round the UAV and its goal in the same cells; false
+// when neither fits. Cell centres keep clearance + step from the arena's faces.
 bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
   const double face = params.clearance_m + params.step_m;
   const Vec3 lo = params.arena_min + Vec3{face, face, face};
@@ -161,7 +161,8 @@ bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
     wlo[a] = wlo[a] < lo[a] ? lo[a] : wlo[a];
     whi[a] = whi[a] > hi[a] ? hi[a] : whi[a];
   }
-  for (int coarse = k; coarse <= 64 * k; coarse += k) {
+  // (cells over twice kMapCellM would close the gaps the map is for: then no map)
+  for (int coarse = k; coarse <= 2 * k; ++coarse) {
     if (TryLayOut(params, m, at, wlo, whi, coarse)) return true;
   }
   m.n[0] = m.n[1] = m.n[2] = 0;

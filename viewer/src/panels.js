@@ -57,6 +57,8 @@ export function renderMetrics(table, metrics) {
     row.append(el('th', '', key), el('td', '', formatValue(value)));
     if (key === 'success') row.className = value ? 'ok' : 'bad';
     if (key.startsWith('collisions.') && Number(value) > 0) row.className = 'bad';
+    // planning memory: the UAVs whose goal the planning map proved unreachable
+    if (key === 'unreachable' && Array.isArray(value) && value.length > 0) row.className = 'bad';
     body.append(row);
   }
 }
