@@ -149,7 +149,9 @@ bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
   m.n[0] = m.n[1] = m.n[2] = 0;
   for (int whole = k; whole <= 2 * k; ++whole) {  // the whole arena, in cells up to twice as large
     if (TryLayOut(params, m, at, lo, hi, whole)) {
-      m.whole_arena = true;
+      // a failed search proves the goal unreachable only in kMapCellM cells:
+      // a coarser cell can close a gap of a metre
+      m.whole_arena = whole == k;
       return true;
     }
   }

@@ -135,6 +135,16 @@ TEST(PlanMap, WordsTooFewForAnyGridLeaveTheReactiveRulesFlying) {
   EXPECT_TRUE(leader.GuardIntact());
 }
 
+TEST(PlanMap, AGridCoarserThanHalfAMetreProvesNothing) {
+  // words for the arena in cells of 0.6 to 1 m only: a coarse cell can close
+  // a gap of a metre, so a search that finds no way there proves nothing
+  MappedLeader leader({0, 0, 1.2}, {6, 0, 1.2}, SealedBox(), 400);
+  for (int i = 0; i < 40000; ++i) ASSERT_FALSE(leader.Tick().goal_unreachable) << "tick " << i;
+  EXPECT_EQ(leader.asked, 1);
+  EXPECT_GT(leader.plan.cell_m, 0.55f);  // a grid was laid, coarser than 0.5 m
+  EXPECT_TRUE(leader.GuardIntact());
+}
+
 TEST(PlanMap, TheMapFindsTheWayOutOfADeadEndTheGoalLiesBeyond) {
   // a cup open toward the UAV, full height, with the goal behind its back:
   // whatever the reactive rules do first, the leader gets round it, inside
