@@ -151,11 +151,13 @@ bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
     if (TryLayOut(params, m, at, lo, hi, whole)) {
       // a failed search proves the goal unreachable only in kMapCellM cells:
       // a coarser cell can close a gap of a metre
-      m.whole_arena = whole == k;
+      m.whole_arena = true;
+      m.proves = whole == k;
       return true;
     }
   }
   m.whole_arena = false;
+  m.proves = false;
   Vec3 wlo, whi;
   for (int a = 0; a < 3; ++a) {
     wlo[a] = (at[a] < goal[a] ? at[a] : goal[a]) - kMapWindowM;
@@ -384,7 +386,8 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     }
     link.wants = false;
     PlanMap& m = *link.plan;
-    if (m.n[0] == 0 && !LayOut(params, m, at, goal)) {
+    // a window is laid anew round where the UAV and its goal are now
+    if ((m.n[0] == 0 || !m.whole_arena) && !LayOut(params, m, at, goal)) {
       link.rest = kMapRestNever;  // too little memory for any grid: the reactive rules fly
       return false;
     }
@@ -468,8 +471,8 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
         break;
       }
       ++m.failures;
-      if (!m.whole_arena) {
-        m.n[0] = 0;  // a window proves nothing: the reactive rules fly on, a new window next time
+      if (!m.proves) {
+        m.n[0] = 0;  // proves nothing: the reactive rules fly on, a new grid next time
         Disengage(state, link, kMapRest);
         return false;
       }

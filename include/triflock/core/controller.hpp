@@ -127,7 +127,8 @@ struct PlanMap {
   std::uint8_t failures = 0;       // searches that found no way since the map took over
   std::int16_t held = 0;           // decisions hovering before a cell flown through counts as occupied
   bool engaged = false;            // the map decides the moves
-  bool whole_arena = false;        // the whole arena in 0.5 m cells: a failed search proves something
+  bool whole_arena = false;        // the grid covers the whole arena (else a window round UAV and goal)
+  bool proves = false;             // ... in 0.5 m cells: a failed search proves something
   bool unreachable = false;        // the goal is proved unreachable: hover
 };
 
