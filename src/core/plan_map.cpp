@@ -372,6 +372,11 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     link.goal[1] = static_cast<float>(goal.y);
     link.goal[2] = static_cast<float>(goal.z);
     link.best_m = left_m;
+    if (link.plan) {  // a new distance field
+      link.plan->search = kSearchIdle;
+      link.plan->tier = 0;
+      link.plan->failures = 0;
+    }
   }
   if (!link.plan || !link.plan->engaged) {
     link.best_m = left_m < link.best_m ? left_m : link.best_m;
@@ -399,14 +404,6 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     ResetManeuver(state);
   }
   PlanMap& m = *link.plan;
-  if (!(Vec3{m.goal[0], m.goal[1], m.goal[2]} == goal_f)) {  // a new goal: a new field
-    m.goal[0] = link.goal[0];
-    m.goal[1] = link.goal[1];
-    m.goal[2] = link.goal[2];
-    m.search = kSearchIdle;
-    m.tier = 0;
-    m.failures = 0;
-  }
   ++m.decisions;
   const auto own = static_cast<std::uint32_t>(CellOf(m, at, true));
   const auto goal_cell = static_cast<std::uint32_t>(CellOf(m, goal, true));

@@ -109,7 +109,6 @@ struct PlanMap {
   std::uint32_t word_count = 0;
   float origin[3] = {0, 0, 0};     // m, world frame: the centre of cell (0, 0, 0), on the UAV's lattice
   float cell_m = 0.0f;             // m, a cell's side (a whole number of lattice steps)
-  float goal[3] = {0, 0, 0};       // m, the goal the distance field is for
   std::uint16_t n[3] = {0, 0, 0};  // cells along x, y, z (0: not laid out yet)
   std::uint32_t visited_at = 0;    // words: where the bits of the cells flown through start
   std::uint32_t ring_at = 0;       // words: where the ring of marked cells starts
@@ -138,7 +137,7 @@ struct PlanMap {
 // What every UAV with a workspace keeps of the planning map before it has one.
 struct PlanMapLink {
   PlanMap* plan = nullptr;      // caller-owned, with its words; null until handed over
-  float goal[3] = {0, 0, 0};    // m, the goal best_m is for
+  float goal[3] = {0, 0, 0};    // m, the goal best_m (and the map's distance field) is for
   float best_m = 0.0f;          // m, the least Manhattan distance to `goal` flown so far
   std::int16_t rest = 0;        // decisions left to the reactive rules after the map gave up
   bool wants = false;           // asks the caller for `plan`
