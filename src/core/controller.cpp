@@ -197,6 +197,51 @@ void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState*
   state->leader = params.leader;
 }
 
+namespace {
+
+// a lattice coordinate in whole steps, wrapped to 16 bits
+std::int16_t Steps(double v, double step) {
+  const double u = v / step;
+  const auto i = static_cast<std::int64_t>(u + (u >= 0.0 ? 0.5 : -0.5));
+  return static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint64_t>(i) & 0xFFFFu));
+}
+
+bool SamePlace(const std::int16_t* place, const std::int16_t* at) {
+  return place[0] == at[0] && place[1] == at[1] && place[2] == at[2];
+}
+
+// docs/algorithm.md §12 "Reflex memory": the move in `dir` turned back at `at`
+void RememberReflexPlace(ReflexMemory* r, const std::int16_t* at, int dir, double now) {
+  int k = 0;
+  while (k < kReflexPlaces && !(r->once[k] != 0 && SamePlace(r->place[k], at))) ++k;
+  if (k == kReflexPlaces) {  // a new place, in the oldest slot
+    k = r->oldest;
+    r->oldest = static_cast<std::uint8_t>((r->oldest + 1) % kReflexPlaces);
+    r->once[k] = r->dirs[k] = 0;
+    for (int a = 0; a < 3; ++a) r->place[k][a] = at[a];
+  }
+  const auto bit = static_cast<std::uint8_t>(1u << dir);
+  if (r->once[k] & bit) r->dirs[k] = static_cast<std::uint8_t>(r->dirs[k] | bit);
+  r->once[k] = static_cast<std::uint8_t>(r->once[k] | bit);
+  r->until_s[k] = static_cast<float>(now + kReflexPlaceS);
+}
+
+void BlockReflexPlaces(ReflexMemory& r, const std::int16_t* at, double now, Perception* p) {
+  for (int k = 0; k < kReflexPlaces; ++k) {
+    if (r.once[k] == 0) continue;
+    if (static_cast<double>(r.until_s[k]) <= now) {
+      r.once[k] = r.dirs[k] = 0;
+      continue;
+    }
+    if (!SamePlace(r.place[k], at)) continue;
+    for (int d = 0; d < kDirCount; ++d) {
+      if (r.dirs[k] & (1u << d)) p->blocked[d] = true;
+    }
+  }
+}
+
+}  // namespace
+
 void ControllerStep(const ControllerParams& params, ControllerState* state, const ControllerInput& input,
                     ControllerOutput* output) {
   ControllerOutput& out = *output;
@@ -255,6 +300,10 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     ControllerOutput decided = out;
     Perception p = Perceive(params, input.sensors);
     ControllerWorkspace* ws = params.workspace;
+    std::int16_t place[3] = {0, 0, 0};
+    if (ws) {
+      for (int a = 0; a < 3; ++a) place[a] = Steps(state->target[a], params.step_m);
+    }
     if (state->aborted >= 0) {
       // the move just aborted stays blocked for this decision, or the reflex
       // and the planner would trade places forever
@@ -264,7 +313,9 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
         // with planning memory, for kReflexMemory decisions (docs/algorithm.md §12);
         // a move on the trail that the reflex aborted met something the sensors
         // saw late (a thin leg across a diagonal): the slot rules take over
-        ws->reflex = {state->aborted, kReflexMemory};
+        ws->reflex.dir = state->aborted;
+        ws->reflex.decisions = kReflexMemory;
+        RememberReflexPlace(&ws->reflex, place, state->aborted, input.time_s);
         if (ws->trail.cursor >= 0) ws->trail.blocked = kTrailWait;
       }
       state->aborted = -1;
@@ -273,6 +324,7 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
       p.blocked[ws->reflex.dir] = true;
       --ws->reflex.decisions;
     }
+    if (ws) BlockReflexPlaces(ws->reflex, place, input.time_s, &p);
     if (input.beacon_count > 0 && params.separation_m > 0.0) {
       for (int d = 0; d < kDirCount; ++d) {
         const Vec3 to = state->target + params.step_m * UnitOf(static_cast<Dir>(d));

@@ -327,6 +327,8 @@ inline constexpr std::int16_t kTrailWait = 40;  // decisions to reach the next p
 inline constexpr double kTrailReachSpacings = 2.0;  // a trail whose nearest position is farther (in I_d) is lost
 // decisions a move the in-flight reflex turned back stays blocked (planning memory)
 inline constexpr std::int16_t kReflexMemory = 25;
+// seconds a move turned back stays blocked at the place it was turned back
+inline constexpr double kReflexPlaceS = 60.0;
 
 Vec3 TrailPoint(const Trail& t, int k);
 void TrailClear(Trail* t);
@@ -340,6 +342,8 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
 // ---------------------------------------------------------------- planning map
 // The planning map (plan_map.cpp, docs/algorithm.md §12), in the UAV's ControllerWorkspace.
 inline constexpr std::int32_t kMapStall = 50;        // decisions without progress before the map takes over
+inline constexpr std::int16_t kMapNoBest = 200;      // ... or decisions without flying nearer than ever
+inline constexpr float kMapProgressM = 0.05f;        // m, nearer than ever by at least this
 inline constexpr double kMapCellM = 0.5;              // m, a cell's side (rounded to whole lattice steps)
 inline constexpr double kMapWindowM = 4.0;            // m, margin of a window round the UAV and its goal
 inline constexpr int kMapBudget = 64;                // cells expanded a decision

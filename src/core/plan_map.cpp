@@ -108,10 +108,15 @@ bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec
   }
   const std::uint32_t nibble_words = (count + 3u) / 4u;
   const std::uint32_t visited_words = (count + 15u) / 16u;
-  // a search's frontier is two shells of cells, a small part of a grid
-  const std::uint32_t ring = count / 16u > 64u ? count / 16u : 64u;
+  // a search's frontier is two shells of cells, a small part of a grid; the
+  // marks get the rest (up to one a cell): a ring smaller than the surfaces a
+  // UAV has seen forgets the first walls while it maps the last, and it
+  // sweeps them again
+  const std::uint32_t ring_min = count / 16u > 64u ? count / 16u : 64u;
   const std::uint32_t queue_min = count / 10u > 64u ? count / 10u : 64u;
-  if (nibble_words + visited_words + ring + queue_min > m.word_count) return false;
+  if (nibble_words + visited_words + ring_min + queue_min > m.word_count) return false;
+  const std::uint32_t spare = m.word_count - (nibble_words + visited_words + queue_min);
+  const std::uint32_t ring = spare < count ? spare : count;
   m.cell_m = static_cast<float>(c);
   m.visited_at = nibble_words;
   m.ring_at = nibble_words + visited_words;
@@ -372,6 +377,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     link.goal[1] = static_cast<float>(goal.y);
     link.goal[2] = static_cast<float>(goal.z);
     link.best_m = left_m;
+    link.since_best = 0;
     if (link.plan) {  // a new distance field
       link.plan->search = kSearchIdle;
       link.plan->tier = 0;
@@ -379,12 +385,20 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     }
   }
   if (!link.plan || !link.plan->engaged) {
-    link.best_m = left_m < link.best_m ? left_m : link.best_m;
+    if (left_m < link.best_m - kMapProgressM) {
+      link.best_m = left_m;
+      link.since_best = 0;
+    } else if (link.since_best < kMapNoBest) {
+      ++link.since_best;
+    }
     if (link.rest > 0) {
       --link.rest;
       return false;
     }
-    if (state->stall < kMapStall) return false;
+    // the reactive rules' own progress count, or ours: theirs starts afresh at
+    // each new altitude or search plane, so a UAV that sweeps a wall from one
+    // altitude to the next may never stall by it
+    if (state->stall < kMapStall && link.since_best < kMapNoBest) return false;
     if (!link.plan) {
       link.wants = true;  // the caller hands the map over before the next tick
       return false;

@@ -298,6 +298,22 @@ TEST(Scenarios, HangingSlabIsPassedUnderWithPlanningMemory) {
   EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), 0);
 }
 
+// Reflex memory (docs/algorithm.md §12): a table leg across a cube diagonal of
+// a follower's cones is seen only when the in-flight reflex turns a move back
+// at the touch. A move turned back twice at one place stays blocked there, so
+// the leg is touched at most twice (remembering the direction alone, the
+// follower touched it 316 times), and every UAV still reaches its goal.
+TEST(Scenarios, AThinLegIsNotTouchedAgainFromTheSamePlace) {
+  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "table-legs-15.yaml";
+  const fs::path dir = FreshDir("table-legs-15");
+  RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_LE(m["collisions"]["uav_obstacle"].get<int>(), 2);
+  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
+  EXPECT_EQ(m["goals_reached"].get<int>(), 15);
+  EXPECT_FALSE(m["completion_time_s"].is_null());
+}
+
 // Beacons (docs/algorithm.md §12): a hundred UAVs in one formation through
 // boxes. Without beacons followers crossing in the blind spots between the
 // cones touch; with them nobody does, every UAV reaches its goal, the beacons

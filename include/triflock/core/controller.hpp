@@ -91,9 +91,25 @@ struct LayerSearch {
 // (docs/algorithm.md §12): without memory it is blocked for one decision, and
 // a move the sensors see free but the reflex turns back every time (another
 // UAV in a blind spot beside) is retried until the stall rule ends it.
+//
+//
+// A move turned back twice at the same place stays blocked there for
+// kReflexPlaceS seconds after the last time, in a few places (the oldest
+// replaced): a thin leg across a cube diagonal, which no cone sees until it
+// is touched, would otherwise be touched each time the UAV comes back to the
+// place. (Once is not enough: a UAV passing by turns a move back once, and a
+// place blocked for a minute for it keeps a follower out of a corridor.)
+inline constexpr int kReflexPlaces = 3;
 struct ReflexMemory {
   std::int8_t dir = -1;        // the direction (Dir) turned back
   std::int16_t decisions = 0;  // decisions it stays blocked
+  std::uint8_t oldest = 0;     // the place replaced next
+  std::uint8_t once[kReflexPlaces] = {};  // bit d: a move in Dir d was turned back at place k; 0: a free slot
+  std::uint8_t dirs[kReflexPlaces] = {};  // bit d: ... twice or more: blocked there
+  // the coordinate the UAV returned to, in lattice steps (world frame, 16 bits
+  // wrapped: places 6.5 km apart at 0.1 m would be one)
+  std::int16_t place[kReflexPlaces][3] = {};
+  float until_s[kReflexPlaces] = {};  // s, when the place is forgotten
 };
 
 // The planning map (docs/algorithm.md §12): a UAV that plans for itself and
@@ -140,6 +156,7 @@ struct PlanMapLink {
   float goal[3] = {0, 0, 0};    // m, the goal best_m (and the map's distance field) is for
   float best_m = 0.0f;          // m, the least Manhattan distance to `goal` flown so far
   std::int16_t rest = 0;        // decisions left to the reactive rules after the map gave up
+  std::int16_t since_best = 0;  // decisions since `best_m` last fell
   bool wants = false;           // asks the caller for `plan`
 };
 
