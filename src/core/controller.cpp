@@ -168,12 +168,14 @@ void InFlightReflex(const ControllerParams& params, ControllerState* state, cons
     }
   }
   // a neighbour's beacon says it flies into the way of this move
+  const bool sensed = abort;
   if (!abort && travel >= 0 && !state->returning && input.beacon_count > 0 && params.separation_m > 0.0) {
     abort = BeaconBlocks(params, input, input.position, state->target);
   }
   if (abort) {
     state->returning = true;
     state->aborted = static_cast<std::int8_t>(travel);  // blocked at the next decision
+    state->aborted_by_beacon = !sensed;
     const Vec3 back = state->origin;
     state->origin = state->target;
     state->target = back;
@@ -315,7 +317,8 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
         // saw late (a thin leg across a diagonal): the slot rules take over
         ws->reflex.dir = state->aborted;
         ws->reflex.decisions = kReflexMemory;
-        RememberReflexPlace(&ws->reflex, place, state->aborted, input.time_s);
+        // (a neighbour's beacon names a UAV, which moves on: not the place)
+        if (!state->aborted_by_beacon) RememberReflexPlace(&ws->reflex, place, state->aborted, input.time_s);
         if (ws->trail.cursor >= 0) ws->trail.blocked = kTrailWait;
       }
       state->aborted = -1;

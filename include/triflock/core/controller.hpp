@@ -287,6 +287,7 @@ struct ControllerState {
   bool has_leader_position : 1 = false;  // follower: leader_position holds a received position
   bool layered : 1 = false;         // flying on this UAV's passage layer
   bool returning : 1 = false;       // flying back after an aborted move
+  bool aborted_by_beacon : 1 = false;  // ... aborted for a neighbour's beacon (another UAV, not a place)
   bool loop_flipped : 1 = false;    // the team leader has tried the other way round
   bool climb_failed : 1 = false;    // this maneuver found no way over the obstacle
 };
