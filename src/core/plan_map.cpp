@@ -501,3 +501,25 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
 }
 
 }  // namespace triflock::core::detail
+
+namespace triflock::core {
+
+std::uint32_t PlanMapMarks(const PlanMap& map, float (*centres)[3], std::uint32_t capacity) {
+  if (!map.words || map.n[0] == 0 || map.ring_cap == 0) return 0;
+  std::uint32_t held = 0;
+  const std::uint32_t oldest = (map.ring_head + map.ring_cap - map.ring_count) % map.ring_cap;  // count <= cap
+  for (std::uint32_t i = 0; i < map.ring_count; ++i) {
+    const std::uint32_t k = map.words[map.ring_at + (oldest + i) % map.ring_cap];
+    if (!detail::Marked(map, k)) continue;
+    if (held < capacity) {
+      const Vec3 c = detail::CentreOf(map, k);
+      centres[held][0] = static_cast<float>(c.x);
+      centres[held][1] = static_cast<float>(c.y);
+      centres[held][2] = static_cast<float>(c.z);
+    }
+    ++held;
+  }
+  return held;
+}
+
+}  // namespace triflock::core

@@ -20,6 +20,7 @@ namespace {
 constexpr std::int64_t kFrameBudgetUavFrames = 1'000'000;  // report size bound (docs/report-data.md)
 constexpr std::int64_t kMaxFrames = 20'000;
 constexpr std::size_t kMaxReportEvents = 5000;
+constexpr std::uint32_t kReportMemoryCells = 100'000;  // remembered cells drawn, over all UAVs
 constexpr std::size_t kFlushBytes = 1 << 20;
 
 std::string Base64(const void* data, std::size_t size) {
@@ -374,6 +375,30 @@ nlohmann::ordered_json RunRecorder::ReportData(const sim::Simulation& sim,
                     {"messages_per_s", frame_messages_per_s_}};
   data["metrics"] = metrics;
   data["events"] = report_events_;
+
+  // what the UAVs with a planning map remember seeing occupied at the end
+  // (docs/algorithm.md §12): the centres of their marked cells, float32 x, y, z,
+  // at most kReportMemoryCells over the whole run (the lowest ids first)
+  nlohmann::ordered_json memory = nlohmann::ordered_json::array();
+  std::uint32_t budget = kReportMemoryCells;
+  std::vector<float> centres;
+  for (std::int32_t i = 0; i < world.count && budget > 0; ++i) {
+    const core::PlanMap* map = sim.plan_map(i);
+    if (!map) continue;
+    const std::uint32_t held = core::PlanMapMarks(*map, nullptr, 0);
+    const std::uint32_t kept = held < budget ? held : budget;
+    centres.assign(static_cast<std::size_t>(held) * 3, 0.0f);
+    core::PlanMapMarks(*map, reinterpret_cast<float(*)[3]>(centres.data()), held);
+    // the newest marks when the budget cuts (they are the last of the ring)
+    const float* first = centres.data() + static_cast<std::size_t>(held - kept) * 3;
+    memory.push_back({{"uav", i},
+                      {"cell_m", map->cell_m},
+                      {"count", kept},
+                      {"held", held},
+                      {"cells", Base64(first, static_cast<std::size_t>(kept) * 3 * sizeof(float))}});
+    budget -= kept;
+  }
+  data["memory"] = std::move(memory);
 
   return data;
 }

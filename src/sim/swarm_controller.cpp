@@ -45,6 +45,12 @@ std::uint64_t EpbhaSwarm::FaultCount() const {
   return total;
 }
 
+const core::PlanMap* EpbhaSwarm::PlanMapOf(std::int32_t uav) const {
+  if (uav < 0 || static_cast<std::size_t>(uav) >= maps_.size()) return nullptr;
+  const auto& block = maps_[static_cast<std::size_t>(uav)];
+  return block ? &block->plan : nullptr;
+}
+
 std::unique_ptr<SwarmController> MakeEpbhaSwarm() { return std::make_unique<EpbhaSwarm>(); }
 
 }  // namespace triflock::sim

@@ -259,6 +259,31 @@ async function fullRun() {
     assertClean(s);
     await p.close();
   });
+
+  // planning memory: a goal sealed in a box; the leader's map remembers the faces it saw
+  let sealed;
+  await check('a run whose leader proved its goal unreachable writes a report', () => {
+    sealed = runTriflock(join(here, '..', '..', 'scenarios', 'sealed-goal.yaml'), join(work, 'sealed'));
+    assert.deepEqual(sealed.metrics.unreachable, [0]);
+  });
+  if (!sealed) return;
+  await check('picking a UAV with a planning map draws the cells it remembers, and says it is unreachable', async () => {
+    const memory = embeddedData(sealed.report).memory;
+    assert.equal(memory.length, 1, 'one UAV has a map');
+    assert.equal(memory[0].uav, 0);
+    assert.ok(memory[0].count >= 8, `${memory[0].count} remembered cells: the box has six faces`);
+    const { page: p, seen: s } = await openReport(browser, sealed.report);
+    assert.equal(await p.evaluate(() => window.__triflock.rememberedCellsDrawn()), 0, 'nothing before a pick');
+    await p.selectOption('#pick', '0');
+    assert.equal(await p.evaluate(() => window.__triflock.rememberedCellsDrawn()), memory[0].count);
+    const info = await p.locator('#uav-info').innerText();
+    assert.match(info, new RegExp(`remembers\\s+${memory[0].held} occupied cells`));
+    assert.match(info, /unreachable/);
+    const metrics = await p.locator('#metrics').innerText();
+    assert.match(metrics, /unreachable/);
+    assertClean(s);
+    await p.close();
+  });
 }
 
 async function largeRun() {

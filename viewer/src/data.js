@@ -15,7 +15,7 @@ function decodeBase64(text) {
 
 function bytesOf(frames, key, expected) {
   const text = frames[key];
-  if (typeof text !== 'string') throw new DataError(`frames.${key} is missing`);
+  if (typeof text !== 'string') throw new DataError(`${frames === undefined ? '' : 'frames.'}${key} is missing`);
   const bytes = decodeBase64(text);
   if (bytes.length !== expected) {
     throw new DataError(`frames.${key} holds ${bytes.length} bytes, expected ${expected}`);
@@ -105,7 +105,28 @@ export function decodeRun(raw) {
     },
     metrics: raw.metrics && typeof raw.metrics === 'object' ? raw.metrics : {},
     events: Array.isArray(raw.events) ? raw.events : [],
+    memory: decodeMemory(raw.memory, uavCount),
   };
+}
+
+// What the UAVs with a planning map remember seeing occupied at the end of the run
+// (docs/report-data.md `memory`): UAV index -> { cellM, held, cells: Float32Array x, y, z }.
+function decodeMemory(list, uavCount) {
+  const memory = new Map();
+  if (!Array.isArray(list)) return memory;
+  for (const entry of list) {
+    const uav = Number(entry?.uav);
+    const count = Number(entry?.count ?? 0);
+    if (!Number.isInteger(uav) || uav < 0 || uav >= uavCount || !Number.isInteger(count) || count < 0) {
+      throw new DataError(`memory: a bad entry ${JSON.stringify({ uav: entry?.uav, count: entry?.count })}`);
+    }
+    const bytes = bytesOf(entry, 'cells', count * 12);
+    const cells = bytes.byteOffset % 4 === 0
+      ? new Float32Array(bytes.buffer, bytes.byteOffset, count * 3)
+      : new Float32Array(bytes.slice().buffer);
+    memory.set(uav, { cellM: Number(entry.cell_m ?? 0.5), held: Number(entry.held ?? count), cells });
+  }
+  return memory;
 }
 
 // Index of the last frame whose time is <= time (0 when before the first).

@@ -208,6 +208,8 @@ function start() {
     chartSampleCounts: () => charts.sampleCounts(),
     chartUavs: () => charts.trajectoryIds.map((i) => run.ids[i]),
     eventCount: () => events.count,
+    // remembered cells (planning map) drawn for the selected UAV
+    rememberedCellsDrawn: () => replay.memoryShown ?? 0,
     renderedFrames: () => replay.renderer?.info.render.frame ?? 0,
   };
   Object.defineProperty(window, '__triflock', { value: Object.freeze(hook), writable: false });

@@ -174,6 +174,13 @@ export function renderUavInfo(dl, run, id, frame) {
   add('position', `${p[k].toFixed(2)}, ${p[k + 1].toFixed(2)}, ${p[k + 2].toFixed(2)} m`);
   add('active sensors', active.length ? active.join(', ') : 'none');
   add('options', `${6 - active.length} free directions`);
+  const memory = run.memory.get(id);
+  if (memory) {
+    const drawn = memory.cells.length / 3;
+    add('remembers', `${memory.held} occupied cells of ${memory.cellM} m (planning map, at the end${drawn < memory.held ? `; ${drawn} drawn` : ''})`);
+  }
+  const unreachable = run.metrics.unreachable;
+  if (Array.isArray(unreachable) && unreachable.includes(run.ids[id])) add('goal', 'unreachable (proved by its map)');
 }
 
 export function renderLegend(container, run) {

@@ -72,6 +72,8 @@ export class Replay {
     this.run = run;
     this.frame = 0;
     this.selected = -1;
+    this.memoryMesh = null;
+    this.memoryShown = 0;
     this.follow = false;
     this.needsRender = true;
     this.listeners = { pick: [] };
@@ -398,6 +400,37 @@ export class Replay {
     this.needsRender = true;
   }
 
+  // the cells the selected UAV's planning map remembers as occupied (at the end
+  // of the run), drawn faintly; nothing for a UAV without a map
+  showMemory(id) {
+    if (this.memoryMesh) {
+      this.scene.remove(this.memoryMesh);
+      this.memoryMesh.geometry.dispose();
+      this.memoryMesh.material.dispose();
+      this.memoryMesh = null;
+    }
+    this.memoryShown = 0;
+    const memory = id >= 0 ? this.run.memory.get(id) : undefined;
+    if (!memory || memory.cells.length === 0) return;
+    const count = memory.cells.length / 3;
+    const side = memory.cellM * 0.92;
+    const mesh = new InstancedMesh(
+      new BoxGeometry(side, side, side),
+      new MeshStandardMaterial({ color: '#ffb347', transparent: true, opacity: 0.18, depthWrite: false }),
+      count,
+    );
+    const m = mesh.instanceMatrix.array;
+    for (let i = 0; i < count; ++i) {
+      const c = memory.cells;
+      m.set([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, c[3 * i], c[3 * i + 1], c[3 * i + 2], 1], i * 16);
+    }
+    mesh.instanceMatrix.needsUpdate = true;
+    mesh.computeBoundingSphere();
+    this.scene.add(mesh);
+    this.memoryMesh = mesh;
+    this.memoryShown = count;
+  }
+
   updateSelection(previousTarget) {
     const id = this.selected;
     if (id < 0) {
@@ -427,6 +460,7 @@ export class Replay {
 
   select(id) {
     this.selected = id >= 0 && id < this.run.uavCount ? id : -1;
+    this.showMemory(this.selected);
     this.updateSelection(null);
     if (this.follow && this.selected >= 0) this.centerOn(this.selected);
     this.needsRender = true;

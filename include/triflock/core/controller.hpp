@@ -347,6 +347,12 @@ struct ControllerOutput {
 // Sets up the state of a UAV hovering at `start`.
 void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState* state);
 
+// The centres of the cells a planning map holds marked (docs/algorithm.md
+// §12: what the UAV remembers seeing occupied), oldest first, in the world
+// frame: writes at most `capacity` and returns how many it holds (0 when the
+// map is not laid out). For reports and tests; the controller never calls it.
+std::uint32_t PlanMapMarks(const PlanMap& map, float (*centres)[3], std::uint32_t capacity);
+
 // One controller tick. Decides a new lattice coordinate when the UAV has
 // reached its current one; otherwise keeps flying (with a safety reflex when an
 // unseen obstacle appears close in the direction of travel).

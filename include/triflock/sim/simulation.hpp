@@ -137,6 +137,8 @@ class Simulation {
   // events of the last step (cleared by the next one)
   const std::vector<Event>& events() const;
   Metrics metrics() const;
+  // UAV `uav`'s planning map (docs/algorithm.md §12), null when it has none
+  const core::PlanMap* plan_map(std::int32_t uav) const { return controller_->PlanMapOf(uav); }
   // time spent so far in each phase of Step
   const PhaseSeconds& phase_seconds() const { return phase_total_; }
 

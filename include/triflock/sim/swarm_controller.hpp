@@ -27,6 +27,12 @@ class SwarmController {
                     core::ControllerOutput* outputs) = 0;
   // Faulty sensor readings the controllers have seen and ignored, in total.
   virtual std::uint64_t FaultCount() const = 0;
+  // UAV `uav`'s planning map (docs/algorithm.md §12), null when it has none:
+  // what the report draws of what a UAV remembers.
+  virtual const core::PlanMap* PlanMapOf(std::int32_t uav) const {
+    (void)uav;
+    return nullptr;
+  }
 };
 
 // The paper's algorithm: triflock::core's controller on every UAV.
@@ -36,6 +42,7 @@ class EpbhaSwarm final : public SwarmController {
   void Step(const World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
             core::ControllerOutput* outputs) override;
   std::uint64_t FaultCount() const override;
+  const core::PlanMap* PlanMapOf(std::int32_t uav) const override;
 
  private:
   std::vector<core::ControllerState> states_;
