@@ -212,6 +212,13 @@ bool SamePlace(const std::int16_t* place, const std::int16_t* at) {
   return place[0] == at[0] && place[1] == at[1] && place[2] == at[2];
 }
 
+bool AnyReflexPlace(const ReflexMemory& r) {
+  for (int k = 0; k < kReflexPlaces; ++k) {
+    if (r.once[k] != 0) return true;
+  }
+  return false;
+}
+
 // docs/algorithm.md §12 "Reflex memory": the move in `dir` turned back at `at`
 void RememberReflexPlace(ReflexMemory* r, const std::int16_t* at, int dir, double now) {
   int k = 0;
@@ -302,8 +309,11 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     ControllerOutput decided = out;
     Perception p = Perceive(params, input.sensors);
     ControllerWorkspace* ws = params.workspace;
+    // the place in lattice steps, only when a place is to be remembered or is held
     std::int16_t place[3] = {0, 0, 0};
-    if (ws) {
+    const bool places =
+        ws && ((state->aborted >= 0 && !state->aborted_by_beacon) || AnyReflexPlace(ws->reflex));
+    if (places) {
       for (int a = 0; a < 3; ++a) place[a] = Steps(state->target[a], params.step_m);
     }
     if (state->aborted >= 0) {
@@ -327,7 +337,7 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
       p.blocked[ws->reflex.dir] = true;
       --ws->reflex.decisions;
     }
-    if (ws) BlockReflexPlaces(ws->reflex, place, input.time_s, &p);
+    if (places) BlockReflexPlaces(ws->reflex, place, input.time_s, &p);
     if (input.beacon_count > 0 && params.separation_m > 0.0) {
       for (int d = 0; d < kDirCount; ++d) {
         const Vec3 to = state->target + params.step_m * UnitOf(static_cast<Dir>(d));

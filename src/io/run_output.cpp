@@ -385,10 +385,9 @@ nlohmann::ordered_json RunRecorder::ReportData(const sim::Simulation& sim,
   for (std::int32_t i = 0; i < world.count && budget > 0; ++i) {
     const core::PlanMap* map = sim.plan_map(i);
     if (!map) continue;
-    const std::uint32_t held = core::PlanMapMarks(*map, nullptr, 0);
+    centres.resize(static_cast<std::size_t>(map->ring_count) * 3);  // a mark a ring entry at most
+    const std::uint32_t held = core::PlanMapMarks(*map, reinterpret_cast<float(*)[3]>(centres.data()), map->ring_count);
     const std::uint32_t kept = held < budget ? held : budget;
-    centres.assign(static_cast<std::size_t>(held) * 3, 0.0f);
-    core::PlanMapMarks(*map, reinterpret_cast<float(*)[3]>(centres.data()), held);
     // the newest marks when the budget cuts (they are the last of the ring)
     const float* first = centres.data() + static_cast<std::size_t>(held - kept) * 3;
     memory.push_back({{"uav", i},

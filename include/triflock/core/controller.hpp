@@ -92,7 +92,6 @@ struct LayerSearch {
 // a move the sensors see free but the reflex turns back every time (another
 // UAV in a blind spot beside) is retried until the stall rule ends it.
 //
-//
 // A move turned back twice at the same place stays blocked there for
 // kReflexPlaceS seconds after the last time, in a few places (the oldest
 // replaced): a thin leg across a cube diagonal, which no cone sees until it
