@@ -13,12 +13,13 @@ function decodeBase64(text) {
   return bytes;
 }
 
-function bytesOf(frames, key, expected) {
+// `where`: how an error names the object holding `key`
+function bytesOf(frames, key, expected, where = 'frames') {
   const text = frames[key];
-  if (typeof text !== 'string') throw new DataError(`${frames === undefined ? '' : 'frames.'}${key} is missing`);
+  if (typeof text !== 'string') throw new DataError(`${where}.${key} is missing`);
   const bytes = decodeBase64(text);
   if (bytes.length !== expected) {
-    throw new DataError(`frames.${key} holds ${bytes.length} bytes, expected ${expected}`);
+    throw new DataError(`${where}.${key} holds ${bytes.length} bytes, expected ${expected}`);
   }
   return bytes;
 }
@@ -120,7 +121,7 @@ function decodeMemory(list, uavCount) {
     if (!Number.isInteger(uav) || uav < 0 || uav >= uavCount || !Number.isInteger(count) || count < 0) {
       throw new DataError(`memory: a bad entry ${JSON.stringify({ uav: entry?.uav, count: entry?.count })}`);
     }
-    const bytes = bytesOf(entry, 'cells', count * 12);
+    const bytes = bytesOf(entry, 'cells', count * 12, `memory (UAV ${uav})`);
     const cells = bytes.byteOffset % 4 === 0
       ? new Float32Array(bytes.buffer, bytes.byteOffset, count * 3)
       : new Float32Array(bytes.slice().buffer);
