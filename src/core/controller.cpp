@@ -89,7 +89,7 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   }
 
   bool reached = false;
-  const Phase phase = ChoosePhase(params, state, s, at, goal, goal_changed, &reached);
+  const Phase phase = ChoosePhase(params, state, s, at, goal, goal_changed, is_slot, &reached);
   const Plane plane = PlaneOf(phase, params);
   UpdateLayer(params, state, phase, s);
 

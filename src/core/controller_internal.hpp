@@ -141,7 +141,7 @@ inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const
 // with its progress bookkeeping; sets *reached when the goal is reached in
 // both planes. (Inline: every decision runs it.)
 inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at,
-                         Vec3 goal, bool goal_changed, bool* reached) {
+                         Vec3 goal, bool goal_changed, bool is_slot, bool* reached) {
   // phases: XY search until within accuracy in XY, then YZ search
   const double dx = goal.x - at.x;
   const double dy = goal.y - at.y;
@@ -166,7 +166,13 @@ inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state,
   // the YZ search holds x: it lasts while x stays within accuracy of the goal
   // (or a YZ maneuver has left the plane on purpose), so its own sideways
   // moves do not send it back to the XY search
-  const bool keep_yz = state->phase == Phase::kYZ && !goal_changed &&
+  // With memory, a fixed goal's YZ search that is done while x is not yet
+  // settled (the way along x was blocked when it began: another UAV) goes back
+  // to settle x, instead of hovering for good a step from the goal
+  // (docs/algorithm.md §3). (A slot moves with its leader: not there.)
+  const bool unsettled =
+      params.workspace && !is_slot && yz_done && !xy_done && state->maneuver == Maneuver::kNone;
+  const bool keep_yz = state->phase == Phase::kYZ && !goal_changed && !unsettled &&
                        (dx * dx <= acc2 || state->maneuver != Maneuver::kNone);
   // the XZ fallback (Plan) lasts while it avoids or can still get closer
   const bool keep_xz = state->phase == Phase::kXZ && !goal_changed &&

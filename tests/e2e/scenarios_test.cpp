@@ -314,6 +314,21 @@ TEST(Scenarios, AThinLegIsNotTouchedAgainFromTheSamePlace) {
   EXPECT_FALSE(m["completion_time_s"].is_null());
 }
 
+// Settling x (docs/algorithm.md §3): a UAV whose YZ search toward its
+// individual goal began while another UAV stood in its way along x settles x
+// once the way clears, instead of hovering a step from its goal until max_time.
+TEST(Scenarios, AFixedGoalIsSettledOnceTheUavInTheWayMovesOn) {
+  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "settle-x-5.yaml";
+  const fs::path dir = FreshDir("settle-x-5");
+  RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_EQ(m["goals_reached"].get<int>(), 5);
+  ASSERT_FALSE(m["completion_time_s"].is_null());
+  EXPECT_LT(m["completion_time_s"].get<double>(), 400.0);  // of max_time 500
+  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
+  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
+}
+
 // Beacons (docs/algorithm.md §12): a hundred UAVs in one formation through
 // boxes. Without beacons followers crossing in the blind spots between the
 // cones touch; with them nobody does, every UAV reaches its goal, the beacons
