@@ -12,10 +12,14 @@
 // marks there: another UAV), then the ring of marked cells, then the search
 // queue (cell indices, 16 bits each).
 //
-// Two tiers of search: the first counts suspected cells as occupied (walls
+// Three tiers of search: the first counts suspected cells as occupied (walls
 // and pillars stand on the floor: the way round them is at the same
-// altitude, as boundary following finds it), the second only marked ones
-// (over a partition, through a ceiling); only the second proves anything.
+// altitude, as boundary following finds it); the second too, but for the
+// columns at and beside the UAV (a probe over and under what it faces, where
+// it is: a face closed across the arena at one altitude is seldom open at
+// another); the third only marked ones (over a partition elsewhere, through
+// a ceiling); only the third proves anything. A search started again after a
+// blocked move keeps its tier.
 #include "controller_internal.hpp"
 
 namespace triflock::core::detail {
@@ -269,11 +273,16 @@ SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
   const std::uint32_t cap = m.queue_cap;
   std::uint32_t head = m.queue_head;
   std::uint32_t tail = m.queue_tail;
-  const unsigned occupied = m.tier == 0 ? kMarked | kSuspect : kMarked;
+  const unsigned occupied = m.tier == 2 ? kMarked : kMarked | kSuspect;
   const std::uint32_t nx = m.n[0];
   const std::uint32_t ny = m.n[1];
   const std::uint32_t nz = m.n[2];
   const std::uint32_t nxy = nx * ny;
+  // the second tier probes over and under where the UAV is: a suspected cell
+  // counts as free only in the UAV's own column and the four beside it
+  const bool probe = m.tier == 1;
+  const std::uint32_t ox = own % nx;
+  const std::uint32_t oy = (own / nx) % ny;
   SearchResult result = SearchResult::kRunning;
   for (; budget > 0 && head != tail && result == SearchResult::kRunning; --budget) {
     const std::uint32_t k = queue[head % cap];
@@ -286,14 +295,20 @@ SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
     const std::uint32_t around[kDirCount] = {x + 1 < nx ? k + 1 : k, x > 0 ? k - 1 : k,
                                              y + 1 < ny ? k + nx : k, y > 0 ? k - nx : k,
                                              z + 1 < nz ? k + nxy : k, z > 0 ? k - nxy : k};
-    for (std::uint32_t u : around) {
+    for (int i = 0; i < kDirCount; ++i) {
+      const std::uint32_t u = around[i];
       if (u == k) continue;  // off the grid
       const unsigned shift = (u & 3u) * 4u;
       const unsigned w = words[u >> 2];
       const unsigned v = (w >> shift) & 0xFu;
       if ((v & 3u) != kUnreached) continue;
       const bool flown = (visited[u >> 4] >> (u & 15u)) & 1u;
-      if (u != own && (v & occupied) && !flown) continue;
+      if (u != own && (v & occupied) && !flown) {
+        if (!probe || (v & kMarked)) continue;
+        const std::uint32_t ux = i == 0 ? x + 1 : i == 1 ? x - 1 : x;
+        const std::uint32_t uy = i == 2 ? y + 1 : i == 3 ? y - 1 : y;
+        if ((ux > ox ? ux - ox : ox - ux) + (uy > oy ? uy - oy : oy - uy) > 1) continue;
+      }
       if (u != own && tail - head >= cap) {
         result = SearchResult::kOverflow;
         break;
@@ -317,13 +332,14 @@ SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
 // axis first, as the greedy descent reduces it first): -1 when none is free.
 std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uint32_t own) {
   const std::uint8_t lower = static_cast<std::uint8_t>((Label(m, own) + 2u) % 3u);
+  // (the probe's suspected cells beside the UAV are free: only marks count)
   const std::uint8_t occupied = m.tier == 0 ? kMarked | kSuspect : kMarked;
   int axes[3] = {0, 1, 2};
-  if (m.tier == 1) {  // over or under: the altitude first
+  if (m.tier >= 1) {  // over or under: the altitude first
     axes[0] = 2;
     axes[2] = 0;
   }
-  for (int i = m.tier == 1 ? 2 : 1; i < 3; ++i) {  // stable sort by weight, heaviest first
+  for (int i = m.tier >= 1 ? 2 : 1; i < 3; ++i) {  // stable sort by weight, heaviest first
     for (int j = i; j > 0 && params.weights[axes[j]] > params.weights[axes[j - 1]]; --j) {
       const int t = axes[j];
       axes[j] = axes[j - 1];
@@ -458,7 +474,6 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       Mark(m, next);  // the sensors block the way there
     }
     m.search = kSearchIdle;  // no free way down the field: search again
-    m.tier = 0;
   }
 
   if (m.search != kSearchRunning) {
@@ -476,8 +491,8 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       Disengage(state, link, kMapRest);
       return false;
     case SearchResult::kNoPath:
-      if (m.tier == 0) {  // no way at this altitude: over or under what was seen
-        m.tier = 1;
+      if (m.tier < 2) {  // no way at this altitude: over or under here; then anywhere
+        m.tier = static_cast<std::uint8_t>(m.tier + 1);
         m.search = kSearchIdle;
         break;
       }

@@ -314,6 +314,27 @@ TEST(Scenarios, AThinLegIsNotTouchedAgainFromTheSamePlace) {
   EXPECT_FALSE(m["completion_time_s"].is_null());
 }
 
+// The planning map's probe (docs/algorithm.md §12, "Search"): a slab hanging
+// across the whole arena is passed under where the leader meets it, instead of
+// its face being tried cell by cell, row by row, past max_time.
+TEST(Scenarios, AWideHangingSlabIsProbedOverAndUnderWhereTheLeaderMeetsIt) {
+  const fs::path scenario =
+      fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "hanging-slab-wide-5.yaml";
+  const fs::path dir = FreshDir("hanging-slab-wide-5");
+  RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_TRUE(m["success"].get<bool>());
+  ASSERT_FALSE(m["time_to_goal_s"].is_null());
+  EXPECT_LT(m["time_to_goal_s"].get<double>(), 180.0);  // of max_time 220
+  double lowest_under = 1e9;  // the leader's altitude under the slab (x 4.69 .. 4.81, down to 1.1)
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 0 && row.x > 4.6 && row.x < 4.9) lowest_under = std::min(lowest_under, row.z);
+  }
+  EXPECT_LT(lowest_under, 1.1 - 0.1);
+  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
+  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
+}
+
 // Settling x (docs/algorithm.md §3): a UAV whose YZ search toward its
 // individual goal began while another UAV stood in its way along x settles x
 // once the way clears, instead of hovering a step from its goal until max_time.

@@ -137,7 +137,7 @@ struct PlanMap {
   std::int32_t next = -1;          // the cell flown to (its centre), -1: choose one
   std::uint32_t decisions = 0;     // decisions since the map took over
   std::uint8_t search = 0;         // kSearch* (plan_map.cpp)
-  std::uint8_t tier = 0;           // 0: suspected cells count as occupied; 1: only marked ones
+  std::uint8_t tier = 0;           // 0: suspected cells count as occupied; 1: but beside the UAV; 2: only marks
   std::uint8_t failures = 0;       // searches that found no way since the map took over
   std::int16_t held = 0;           // decisions hovering before a cell flown through counts as occupied
   bool engaged = false;            // the map decides the moves
