@@ -273,6 +273,8 @@ SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
   const std::uint32_t cap = m.queue_cap;
   std::uint32_t head = m.queue_head;
   std::uint32_t tail = m.queue_tail;
+  std::uint32_t head_at = head % cap;  // the ring positions, kept without a division a cell
+  std::uint32_t tail_at = tail % cap;
   const unsigned occupied = m.tier == 2 ? kMarked : kMarked | kSuspect;
   const std::uint32_t nx = m.n[0];
   const std::uint32_t ny = m.n[1];
@@ -284,43 +286,47 @@ SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
   const std::uint32_t ox = own % nx;
   const std::uint32_t oy = (own / nx) % ny;
   SearchResult result = SearchResult::kRunning;
-  for (; budget > 0 && head != tail && result == SearchResult::kRunning; --budget) {
-    const std::uint32_t k = queue[head % cap];
+  unsigned label = 0;
+  // one neighbour u (at ux, uy) of the cell expanded: false when the search stops
+  auto visit = [&](std::uint32_t u, std::uint32_t ux, std::uint32_t uy) {
+    const unsigned shift = (u & 3u) * 4u;
+    const unsigned w = words[u >> 2];
+    const unsigned v = (w >> shift) & 0xFu;
+    if ((v & 3u) != kUnreached) return true;
+    if ((v & occupied) && u != own && !((visited[u >> 4] >> (u & 15u)) & 1u)) {
+      if (!probe || (v & kMarked)) return true;
+      if ((ux > ox ? ux - ox : ox - ux) + (uy > oy ? uy - oy : oy - uy) > 1) return true;
+    }
+    if (u != own && tail - head >= cap) {
+      result = SearchResult::kOverflow;
+      return false;
+    }
+    words[u >> 2] = static_cast<std::uint16_t>((w & ~(3u << shift)) | (label << shift));
+    if (u == own) {  // its own cell is where it is, whatever was marked there
+      result = SearchResult::kFound;
+      return false;
+    }
+    queue[tail_at] = static_cast<std::uint16_t>(u);
+    ++tail;
+    if (++tail_at == cap) tail_at = 0;
+    return true;
+  };
+  for (; budget > 0 && head != tail; --budget) {
+    const std::uint32_t k = queue[head_at];
     ++head;
-    const unsigned next_label = (((words[k >> 2] >> ((k & 3u) * 4u)) & 3u) + 1u) % 3u;
+    if (++head_at == cap) head_at = 0;
+    const unsigned here = (words[k >> 2] >> ((k & 3u) * 4u)) & 3u;  // 0 .. 2: k was reached
+    label = here == 2u ? 0u : here + 1u;
     const std::uint32_t x = k % nx;
     const std::uint32_t yz = k / nx;
     const std::uint32_t y = yz % ny;
     const std::uint32_t z = yz / ny;
-    const std::uint32_t around[kDirCount] = {x + 1 < nx ? k + 1 : k, x > 0 ? k - 1 : k,
-                                             y + 1 < ny ? k + nx : k, y > 0 ? k - nx : k,
-                                             z + 1 < nz ? k + nxy : k, z > 0 ? k - nxy : k};
-    for (int i = 0; i < kDirCount; ++i) {
-      const std::uint32_t u = around[i];
-      if (u == k) continue;  // off the grid
-      const unsigned shift = (u & 3u) * 4u;
-      const unsigned w = words[u >> 2];
-      const unsigned v = (w >> shift) & 0xFu;
-      if ((v & 3u) != kUnreached) continue;
-      const bool flown = (visited[u >> 4] >> (u & 15u)) & 1u;
-      if (u != own && (v & occupied) && !flown) {
-        if (!probe || (v & kMarked)) continue;
-        const std::uint32_t ux = i == 0 ? x + 1 : i == 1 ? x - 1 : x;
-        const std::uint32_t uy = i == 2 ? y + 1 : i == 3 ? y - 1 : y;
-        if ((ux > ox ? ux - ox : ox - ux) + (uy > oy ? uy - oy : oy - uy) > 1) continue;
-      }
-      if (u != own && tail - head >= cap) {
-        result = SearchResult::kOverflow;
-        break;
-      }
-      words[u >> 2] = static_cast<std::uint16_t>((w & ~(3u << shift)) | (next_label << shift));
-      if (u == own) {  // its own cell is where it is, whatever was marked there
-        result = SearchResult::kFound;
-        break;
-      }
-      queue[tail % cap] = static_cast<std::uint16_t>(u);
-      ++tail;
-    }
+    if (x + 1 < nx && !visit(k + 1, x + 1, y)) break;
+    if (x > 0 && !visit(k - 1, x - 1, y)) break;
+    if (y + 1 < ny && !visit(k + nx, x, y + 1)) break;
+    if (y > 0 && !visit(k - nx, x, y - 1)) break;
+    if (z + 1 < nz && !visit(k + nxy, x, y)) break;
+    if (z > 0 && !visit(k - nxy, x, y)) break;
   }
   m.queue_head = head;
   m.queue_tail = tail;
