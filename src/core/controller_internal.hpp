@@ -378,8 +378,10 @@ inline bool MoveToward(const ControllerParams& params, const Perception& s, Vec3
 
 // A UAV that plans for itself (not on a slot): true when the map decides this
 // decision (*out), false when the reactive rules do.
+// `may_prove`: a failed search may prove the goal unreachable (not a
+// follower's slot, which may lie in or against an obstacle: SettleAtSlot).
 bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,
-             Mode cls, Decision* out);
+             Mode cls, bool may_prove, Decision* out);
 
 // ---------------------------------------------------------------- messages
 inline Message MakeMessage(const ControllerParams& params, ControllerState* state, MessageKind kind, Vec3 at) {

@@ -386,7 +386,7 @@ void Disengage(ControllerState* state, PlanMapLink& link, std::int16_t rest) {
 }  // namespace
 
 bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,
-             Mode cls, Decision* out) {
+             Mode cls, bool may_prove, Decision* out) {
   PlanMapLink& link = params.workspace->map;
   if (link.plan && link.plan->unreachable) {
     *out = Hover(Mode::kWait);
@@ -421,6 +421,9 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // each new altitude or search plane, so a UAV that sweeps a wall from one
     // altitude to the next may never stall by it
     if (state->stall < kMapStall && link.since_best < kMapNoBest) return false;
+    // a dissolved follower: the map is its last resort, and within a spacing
+    // of its slot it settles by the slot rules (SettleAtSlot)
+    if (!may_prove && (link.since_best < kMapNoBest || WithinSpacing(params, at, goal))) return false;
     if (!link.plan) {
       link.wants = true;  // the caller hands the map over before the next tick
       return false;
@@ -503,7 +506,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
         break;
       }
       ++m.failures;
-      if (!m.proves) {
+      if (!m.proves || !may_prove) {
         m.n[0] = 0;  // proves nothing: the reactive rules fly on, a new grid next time
         Disengage(state, link, kMapRest);
         return false;

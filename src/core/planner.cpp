@@ -28,16 +28,21 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
 
   // planning with memory: a follower blocked on the way to its slot retraces its
   // leader's trail (before the dissolve: a held slot keeps the settling rules, §5)
-  if (is_slot && params.workspace && (!state->dissolved || !params.workspace->trail.final_retraced)) {
+  // (not while the map flies a dissolved follower: below)
+  const bool mapping = params.workspace && params.workspace->map.plan && params.workspace->map.plan->engaged;
+  if (is_slot && params.workspace && (!state->dissolved || !params.workspace->trail.final_retraced) &&
+      !(state->dissolved && mapping)) {
     Decision d;
     if (TrailStep(params, state, plane, s, at, goal, cls, &d)) return d;
   }
 
   // planning with memory: a UAV planning for itself whose reactive rules have
-  // stalled descends the distance field of its map
-  if (!is_slot && params.workspace) {
+  // stalled descends the distance field of its map; after the dissolve a
+  // follower's slot is fixed and it plans for itself too (the trail, above,
+  // first: it says where the leader went)
+  if ((!is_slot || state->dissolved) && params.workspace) {
     Decision d;
-    if (MapStep(params, state, s, at, goal, cls, &d)) return d;
+    if (MapStep(params, state, s, at, goal, cls, !is_slot, &d)) return d;
   }
 
   // a fixed goal that the YZ search (x held) has not got closer to: search the XZ plane

@@ -335,6 +335,32 @@ TEST(Scenarios, AWideHangingSlabIsProbedOverAndUnderWhereTheLeaderMeetsIt) {
   EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
 }
 
+// Dissolved followers plan with a map of their own (docs/algorithm.md §12):
+// two followers whose held slots lie behind a zigzag of walls reach them; the
+// report lists the maps, a follower's among them.
+TEST(Scenarios, DissolvedFollowersBehindAZigzagPlanWithAMapOfTheirOwn) {
+  const fs::path scenario =
+      fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "zigzag-dissolve-15.yaml";
+  const fs::path dir = FreshDir("zigzag-dissolve-15");
+  RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
+  const auto m = ReadJson(dir / "metrics.json");
+  EXPECT_EQ(m["goals_reached"].get<int>(), 15);
+  EXPECT_TRUE(m["success"].get<bool>());
+  std::ifstream in(dir / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string open = "id=\"triflock-data\">";
+  const auto from = html.find(open);
+  ASSERT_NE(from, std::string::npos);
+  const auto to = html.find("</script>", from);
+  const auto data = nlohmann::json::parse(html.substr(from + open.size(), to - from - open.size()));
+  std::set<int> followers_with_maps;
+  for (const auto& map : data["memory"]) {
+    const int uav = map["uav"].get<int>();
+    if (data["uavs"][uav]["leader"].get<int>() >= 0) followers_with_maps.insert(uav);  // follows someone
+  }
+  EXPECT_FALSE(followers_with_maps.empty());
+}
+
 // Settling x (docs/algorithm.md §3): a UAV whose YZ search toward its
 // individual goal began while another UAV stood in its way along x settles x
 // once the way clears, instead of hovering a step from its goal until max_time.
