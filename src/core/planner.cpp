@@ -67,8 +67,10 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
     // no progress for too long (e.g. greedy and maneuvers trading places): follow
     state->stall = 0;
     state->best_cost = cost;
+    // (no move lowers the cost at all: the lattice point nearest the goal,
+    // below; there is no blocked direction of the plane to follow from)
     GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked);
-    return StartFollow(params, state, plane, s, at, goal, best_blocked, AvoidClass(cls));
+    if (any) return StartFollow(params, state, plane, s, at, goal, best_blocked, AvoidClass(cls));
   }
   if (GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked)) {
     return Move(best, state->layered ? Mode::kLayered : cls);
