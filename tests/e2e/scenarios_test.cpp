@@ -318,12 +318,8 @@ TEST(Scenarios, AThinLegIsNotTouchedAgainFromTheSamePlace) {
 // across the whole arena is passed under where the leader meets it, instead of
 // its face being tried cell by cell, row by row, past max_time.
 TEST(Scenarios, AWideHangingSlabIsProbedOverAndUnderWhereTheLeaderMeetsIt) {
-  const fs::path scenario =
-      fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "hanging-slab-wide-5.yaml";
-  const fs::path dir = FreshDir("hanging-slab-wide-5");
-  RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
+  const fs::path dir = FlyTestFlight("hanging-slab-wide-5", 5);
   const auto m = ReadJson(dir / "metrics.json");
-  EXPECT_TRUE(m["success"].get<bool>());
   ASSERT_FALSE(m["time_to_goal_s"].is_null());
   EXPECT_LT(m["time_to_goal_s"].get<double>(), 180.0);  // of max_time 220
   double lowest_under = 1e9;  // the leader's altitude under the slab (x 4.69 .. 4.81, down to 1.1)
@@ -331,21 +327,13 @@ TEST(Scenarios, AWideHangingSlabIsProbedOverAndUnderWhereTheLeaderMeetsIt) {
     if (row.id == 0 && row.x > 4.6 && row.x < 4.9) lowest_under = std::min(lowest_under, row.z);
   }
   EXPECT_LT(lowest_under, 1.1 - 0.1);
-  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
-  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
 }
 
 // Dissolved followers plan with a map of their own (docs/algorithm.md §12):
 // two followers whose held slots lie behind a zigzag of walls reach them; the
 // report lists the maps, a follower's among them.
 TEST(Scenarios, DissolvedFollowersBehindAZigzagPlanWithAMapOfTheirOwn) {
-  const fs::path scenario =
-      fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "zigzag-dissolve-15.yaml";
-  const fs::path dir = FreshDir("zigzag-dissolve-15");
-  RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
-  const auto m = ReadJson(dir / "metrics.json");
-  EXPECT_EQ(m["goals_reached"].get<int>(), 15);
-  EXPECT_TRUE(m["success"].get<bool>());
+  const fs::path dir = FlyTestFlight("zigzag-dissolve-15", 15);
   std::ifstream in(dir / "report.html");
   const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string open = "id=\"triflock-data\">";
@@ -365,15 +353,10 @@ TEST(Scenarios, DissolvedFollowersBehindAZigzagPlanWithAMapOfTheirOwn) {
 // individual goal began while another UAV stood in its way along x settles x
 // once the way clears, instead of hovering a step from its goal until max_time.
 TEST(Scenarios, AFixedGoalIsSettledOnceTheUavInTheWayMovesOn) {
-  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "settle-x-5.yaml";
-  const fs::path dir = FreshDir("settle-x-5");
-  RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
+  const fs::path dir = FlyTestFlight("settle-x-5", 5);
   const auto m = ReadJson(dir / "metrics.json");
-  EXPECT_EQ(m["goals_reached"].get<int>(), 5);
   ASSERT_FALSE(m["completion_time_s"].is_null());
   EXPECT_LT(m["completion_time_s"].get<double>(), 400.0);  // of max_time 500
-  EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
-  EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
 }
 
 // Beacons (docs/algorithm.md §12): a hundred UAVs in one formation through
