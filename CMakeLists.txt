@@ -43,6 +43,12 @@ add_library(triflock_core STATIC ${TRIFLOCK_CORE_SOURCES})
 target_include_directories(triflock_core PUBLIC include)
 target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
 
+# --- controller traces' replayer: freestanding like the core (ports/stm32f405 builds it too)
+file(GLOB TRIFLOCK_TRACE_SOURCES CONFIGURE_DEPENDS src/trace/*.cpp)
+add_library(triflock_trace STATIC ${TRIFLOCK_TRACE_SOURCES})
+target_link_libraries(triflock_trace PUBLIC triflock_core)
+target_compile_options(triflock_trace PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
+
 # --- simulator
 file(GLOB TRIFLOCK_SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)
 add_library(triflock_sim STATIC ${TRIFLOCK_SIM_SOURCES})
@@ -67,7 +73,7 @@ target_compile_options(triflock_io PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${TRIFLOCK_
 # --- command line
 file(GLOB TRIFLOCK_APP_SOURCES CONFIGURE_DEPENDS apps/triflock/*.cpp)
 add_executable(triflock ${TRIFLOCK_APP_SOURCES})
-target_link_libraries(triflock PRIVATE triflock_io triflock_scenario triflock_sim CLI11::CLI11)
+target_link_libraries(triflock PRIVATE triflock_io triflock_scenario triflock_sim triflock_trace CLI11::CLI11)
 target_compile_options(triflock PRIVATE ${TRIFLOCK_WARNINGS})
 
 if(TRIFLOCK_BUILD_TESTS)

@@ -1,9 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB TRIFLOCK_TEST_SOURCES CONFIGURE_DEPENDS core/*.cpp sim/*.cpp scenario/*.cpp io/*.cpp e2e/*.cpp)
+file(GLOB TRIFLOCK_TEST_SOURCES CONFIGURE_DEPENDS core/*.cpp sim/*.cpp scenario/*.cpp io/*.cpp e2e/*.cpp trace/*.cpp)
 add_executable(triflock_tests ${TRIFLOCK_TEST_SOURCES})
-target_link_libraries(triflock_tests PRIVATE triflock_io triflock_scenario triflock_sim fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(triflock_tests PRIVATE triflock_io triflock_scenario triflock_sim triflock_trace fmt::fmt nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main)
 # the tests of internal pieces reach their private headers (src/io/number_format.hpp)
 target_include_directories(triflock_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -9,9 +9,12 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +30,7 @@
 #include "triflock/scenario/worlds.hpp"
 #include "triflock/sim/simulation.hpp"
 #include "triflock/sim/world.hpp"
+#include "triflock/trace/trace.hpp"
 
 namespace {
 
@@ -49,6 +53,20 @@ struct RunArgs {
   std::vector<std::string> sets;
   int threads = 0;
   bool quiet = false;
+  std::string trace;  // --trace FILE: every controller tick (docs/onboard.md)
+};
+
+// A trace's bytes into its file, written whole or not at all (io::AtomicFile).
+class TraceFileSink final : public triflock::sim::TraceSink {
+ public:
+  explicit TraceFileSink(const fs::path& path) : file_(path) {}
+  void Write(const std::uint8_t* bytes, std::size_t n) override {
+    file_.Write(std::string_view(reinterpret_cast<const char*>(bytes), n));
+  }
+  void Commit() { file_.Commit(); }
+
+ private:
+  triflock::io::AtomicFile file_;
 };
 
 class Progress {
@@ -92,7 +110,14 @@ int Run(const RunArgs& args) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const auto start = Clock::now();
-  triflock::sim::Simulation sim(world, args.threads);
+  // a trace records the ticks in UAV order: one thread
+  std::unique_ptr<TraceFileSink> trace_file;
+  std::unique_ptr<triflock::sim::TraceRecorder> trace;
+  if (!args.trace.empty()) {
+    trace_file = std::make_unique<TraceFileSink>(args.trace);
+    trace = std::make_unique<triflock::sim::TraceRecorder>(trace_file.get());
+  }
+  triflock::sim::Simulation sim(world, trace ? 1 : args.threads, triflock::sim::MakeEpbhaSwarm(trace.get()));
   triflock::io::RunRecorder recorder(dir, triflock::scenario::ResolvedYaml(def));
   Progress progress(!args.quiet && isatty(STDERR_FILENO));
   recorder.Record(sim);
@@ -109,6 +134,10 @@ int Run(const RunArgs& args) {
   progress.Done();
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   recorder.Finish(sim, wall, interrupted);
+  if (trace) {
+    trace->End();
+    trace_file->Commit();
+  }
   const auto m = sim.metrics();
   if (!args.quiet) {
     // planning with memory: the UAVs whose goal was proved unreachable, on the same line
@@ -122,6 +151,46 @@ int Run(const RunArgs& args) {
   }
   if (interrupted) return kExitInterrupted;
   return m.success ? kExitAccomplished : kExitFailed;
+}
+
+// `triflock replay TRACE`: the host's replayer (docs/onboard.md).
+int Replay(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) {
+    std::fprintf(stderr, "%s: cannot open: %s\n", path.c_str(), std::strerror(errno));
+    return kExitBadInput;
+  }
+  // the arena: every UAV's records and map (the header says how many and how large)
+  std::uint8_t header[20] = {};
+  const std::size_t got = std::fread(header, 1, sizeof header, file);
+  std::rewind(file);
+  const auto count = got == sizeof header ? triflock::trace::DecodeField<std::uint32_t>(header + 12) : 0u;
+  const auto words = got == sizeof header ? triflock::trace::DecodeField<std::uint32_t>(header + 16) : 0u;
+  std::vector<std::uint8_t> arena((std::size_t{1} << 20) + std::size_t{count} * (std::size_t{words} * 2 + 4096));
+  triflock::trace::Source source;
+  source.read = [](void* context, std::uint8_t* buffer, std::size_t n) {
+    return std::fread(buffer, 1, n, static_cast<std::FILE*>(context));
+  };
+  source.context = file;
+  const triflock::trace::ReplayResult r = triflock::trace::Replay(source, arena.data(), arena.size(), {});
+  std::fclose(file);
+  switch (r.status) {
+    case triflock::trace::ReplayStatus::kIdentical:
+      std::printf("%s: identical: %llu ticks, %llu decisions, %u UAVs\n", path.c_str(),
+                  static_cast<unsigned long long>(r.tick), static_cast<unsigned long long>(r.decisions), r.uavs);
+      return kExitAccomplished;
+    case triflock::trace::ReplayStatus::kMismatch:
+      std::printf("%s: mismatch: UAV %u, tick %llu (its decision %llu), field %s\n", path.c_str(), r.uav,
+                  static_cast<unsigned long long>(r.tick), static_cast<unsigned long long>(r.decision), r.field);
+      return kExitFailed;
+    case triflock::trace::ReplayStatus::kNoMemory:
+      std::fprintf(stderr, "%s: too large to replay\n", path.c_str());
+      return kExitBadInput;
+    case triflock::trace::ReplayStatus::kBadTrace: break;
+  }
+  std::fprintf(stderr, "%s: not a triflock trace (version %u): %s\n", path.c_str(), triflock::trace::kVersion,
+               r.field ? r.field : "?");
+  return kExitBadInput;
 }
 
 }  // namespace
@@ -139,6 +208,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "override a value: key.path=value (repeatable)");
   run_cmd->add_option("--threads", run.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress bar or summary");
+  run_cmd->add_option("--trace", run.trace, "record every controller tick into this file (docs/onboard.md; one thread)");
 
   std::string validate_path;
   std::vector<std::string> validate_sets;
@@ -188,6 +258,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "failed", "all"}));
   sweep_cmd->add_option("-o,--out", sweep_dir, "output folder")->required();
 
+  std::string replay_path;
+  auto* replay_cmd = app.add_subcommand("replay", "replay a trace from run --trace: exit 0 if every tick is the same");
+  replay_cmd->add_option("trace", replay_path, "trace file")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -197,6 +271,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) return Run(run);
+    if (*replay_cmd) return Replay(replay_path);
     if (*validate_cmd) {
       triflock::scenario::LoadOptions options;
       options.overrides = validate_sets;

@@ -16,6 +16,10 @@ void EpbhaSwarm::Init(const World& world) {
     workspaces_.resize(static_cast<std::size_t>(world.count));
     maps_.resize(static_cast<std::size_t>(world.count));
   }
+  if (trace_) {
+    handed_over_.assign(static_cast<std::size_t>(world.count), 0);
+    trace_->Begin(world, states_);
+  }
 }
 
 void EpbhaSwarm::Step(const World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
@@ -27,6 +31,11 @@ void EpbhaSwarm::Step(const World& world, std::int32_t begin, std::int32_t end, 
     world.PatchParams(i, &params);
     params.workspace = workspaces_.empty() ? nullptr : &workspaces_[static_cast<std::size_t>(i)];
     core::ControllerStep(params, &states_[static_cast<std::size_t>(i)], inputs[k], &outputs[k]);
+    if (trace_) {
+      trace_->Tick(i, handed_over_[static_cast<std::size_t>(i)] != 0, inputs[k], outputs[k],
+                   states_[static_cast<std::size_t>(i)], params.workspace);
+      handed_over_[static_cast<std::size_t>(i)] = outputs[k].wants_map ? 1 : 0;
+    }
     if (outputs[k].wants_map) {
       // first need: this UAV's own words (its range's thread alone touches them)
       auto& block = maps_[static_cast<std::size_t>(i)];
@@ -51,6 +60,6 @@ const core::PlanMap* EpbhaSwarm::PlanMapOf(std::int32_t uav) const {
   return block ? &block->plan : nullptr;
 }
 
-std::unique_ptr<SwarmController> MakeEpbhaSwarm() { return std::make_unique<EpbhaSwarm>(); }
+std::unique_ptr<SwarmController> MakeEpbhaSwarm(TraceRecorder* trace) { return std::make_unique<EpbhaSwarm>(trace); }
 
 }  // namespace triflock::sim

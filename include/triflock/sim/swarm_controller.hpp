@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "triflock/core/controller.hpp"
+#include "triflock/sim/trace_recorder.hpp"
 #include "triflock/sim/world.hpp"
 
 namespace triflock::sim {
@@ -38,6 +39,8 @@ class SwarmController {
 // The paper's algorithm: triflock::core's controller on every UAV.
 class EpbhaSwarm final : public SwarmController {
  public:
+  // `trace`: records every tick (docs/onboard.md; one thread: ticks in UAV order)
+  explicit EpbhaSwarm(TraceRecorder* trace = nullptr) : trace_(trace) {}
   void Init(const World& world) override;
   void Step(const World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
             core::ControllerOutput* outputs) override;
@@ -56,8 +59,10 @@ class EpbhaSwarm final : public SwarmController {
   };
   std::vector<std::unique_ptr<MapBlock>> maps_;
   std::uint32_t map_words_ = 0;
+  TraceRecorder* trace_ = nullptr;
+  std::vector<std::uint8_t> handed_over_;  // tracing: the map was handed over after the UAV's last tick
 };
 
-std::unique_ptr<SwarmController> MakeEpbhaSwarm();
+std::unique_ptr<SwarmController> MakeEpbhaSwarm(TraceRecorder* trace = nullptr);
 
 }  // namespace triflock::sim

@@ -1,0 +1,268 @@
+// The trace replayer (docs/onboard.md, "Trace and replay"): freestanding, so
+// the same code replays on the host (tests/trace) and on the STM32F405 under
+// qemu (ports/stm32f405/replay.cpp).
+#include <new>
+
+#include "triflock/trace/trace.hpp"
+
+namespace triflock::trace {
+
+namespace {
+
+// Buffered reads from the caller's source.
+class Reader {
+ public:
+  explicit Reader(const Source& source) : source_(source) {}
+  bool Read(std::uint8_t* out, std::size_t n) {
+    while (n > 0) {
+      if (at_ == end_) {
+        end_ = source_.read(source_.context, buffer_, sizeof buffer_);
+        at_ = 0;
+        if (end_ == 0) return false;
+      }
+      const std::size_t take = end_ - at_ < n ? end_ - at_ : n;
+      std::memcpy(out, buffer_ + at_, take);
+      at_ += take;
+      out += take;
+      n -= take;
+    }
+    return true;
+  }
+  template <class T>
+  bool Value(T* value) {
+    std::uint8_t bytes[8];
+    if (!Read(bytes, sizeof(Wire<T>))) return false;
+    *value = DecodeField<T>(bytes);
+    return true;
+  }
+
+ private:
+  const Source& source_;
+  std::uint8_t buffer_[512];
+  std::size_t at_ = 0;
+  std::size_t end_ = 0;
+};
+
+// Bump allocation from the caller's arena.
+class Arena {
+ public:
+  Arena(std::uint8_t* base, std::size_t bytes) : base_(base), bytes_(bytes) {}
+  template <class T>
+  T* Take(std::size_t count) {
+    const std::size_t align = alignof(T);
+    std::size_t at = (used_ + align - 1) / align * align;
+    if (count > (bytes_ - (at < bytes_ ? at : bytes_)) / sizeof(T)) return nullptr;
+    T* p = reinterpret_cast<T*>(base_ + at);
+    for (std::size_t i = 0; i < count; ++i) new (p + i) T{};
+    used_ = at + count * sizeof(T);
+    return p;
+  }
+
+ private:
+  std::uint8_t* base_;
+  std::size_t bytes_;
+  std::size_t used_ = 0;
+};
+
+// One record read whole into `scratch`, decoded into `value`.
+template <class T, class F>
+bool ReadRecord(Reader& in, std::uint8_t* scratch, std::size_t capacity, T& value, F visit) {
+  const std::size_t n = SizeOf([&](Sizer& s) { visit(s, value); });
+  if (n > capacity || !in.Read(scratch, n)) return false;
+  Decoder d{scratch};
+  visit(d, value);
+  return true;
+}
+
+struct Uav {
+  core::ControllerParams params;
+  core::ControllerState state;
+  core::ControllerWorkspace* workspace = nullptr;
+  core::PlanMap* plan = nullptr;
+  std::uint8_t* state_expected = nullptr;      // the last recorded state after
+  std::uint8_t* workspace_expected = nullptr;  // the last recorded workspace after
+  std::uint64_t decisions = 0;
+};
+
+constexpr std::size_t kScratch = 2048;  // the largest record (a workspace with its map: ~600 bytes)
+constexpr std::int32_t kMaxInbox = 64;
+
+ReplayResult NoMemory() {
+  ReplayResult r;
+  r.status = ReplayStatus::kNoMemory;
+  return r;
+}
+
+ReplayResult Bad(const char* what) {
+  ReplayResult r;
+  r.status = ReplayStatus::kBadTrace;
+  r.field = what;
+  return r;
+}
+
+}  // namespace
+
+ReplayResult Replay(const Source& source, std::uint8_t* arena_base, std::size_t arena_bytes, const ReplayHooks& hooks) {
+  Reader in(source);
+  Arena arena(arena_base, arena_bytes);
+  ReplayResult result;
+  std::uint8_t magic[8];
+  std::uint32_t version = 0, count = 0, map_words = 0;
+  if (!in.Read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0) return Bad("magic");
+  if (!in.Value(&version) || version != kVersion) return Bad("version");
+  if (!in.Value(&count) || !in.Value(&map_words) || count == 0) return Bad("header");
+  result.uavs = count;
+  std::uint8_t* scratch = arena.Take<std::uint8_t>(kScratch);
+  Uav* uavs = arena.Take<Uav>(count);
+  core::Message* inbox = arena.Take<core::Message>(kMaxInbox);
+  core::Beacon* beacons = arena.Take<core::Beacon>(core::kMaxBeacons);
+  if (!scratch || !uavs || !inbox || !beacons) return NoMemory();
+  core::ControllerWorkspace probe_ws;
+  core::PlanMap probe_map;
+  probe_ws.map.plan = &probe_map;
+  const std::size_t state_bytes = SizeOf([](Sizer& s) {
+    core::ControllerState st;
+    VisitState(s, st);
+  });
+  const std::size_t workspace_bytes = SizeOf([&](Sizer& s) { VisitWorkspace(s, probe_ws); });
+  const auto visit_params = [](auto& v, core::ControllerParams& p) { VisitParams(v, p); };
+  const auto visit_state = [](auto& v, core::ControllerState& s) { VisitState(v, s); };
+  const auto visit_vec3 = [](auto& v, core::Vec3& p) { VisitVec3(v, "vec3", p); };
+  const auto visit_link = [](auto& v, core::FormationLink& l) { VisitLink(v, l); };
+
+  for (std::uint32_t i = 0; i < count; ++i) {
+    Uav& u = uavs[i];
+    if (!ReadRecord(in, scratch, kScratch, u.params, visit_params)) return Bad("params");
+    std::uint8_t present = 0;
+    // the arrays the parameters point to: waypoints, links, team slots
+    if (!in.Value(&present)) return Bad("waypoints");
+    if (present) {
+      if (u.params.waypoint_count < 0) return Bad("waypoints");
+      core::Vec3* w = arena.Take<core::Vec3>(static_cast<std::size_t>(u.params.waypoint_count));
+      if (!w) return NoMemory();
+      for (std::int32_t k = 0; k < u.params.waypoint_count; ++k) {
+        if (!ReadRecord(in, scratch, kScratch, w[k], visit_vec3)) return Bad("waypoints");
+      }
+      u.params.waypoints = w;
+    }
+    if (!in.Value(&present)) return Bad("links");
+    if (present) {
+      if (u.params.count < 0) return Bad("links");
+      core::FormationLink* l = arena.Take<core::FormationLink>(static_cast<std::size_t>(u.params.count));
+      if (!l) return NoMemory();
+      for (std::int32_t k = 0; k < u.params.count; ++k) {
+        if (!ReadRecord(in, scratch, kScratch, l[k], visit_link)) return Bad("links");
+      }
+      u.params.links = l;
+    }
+    if (!in.Value(&present)) return Bad("team_slots");
+    if (present) {
+      core::Vec3* s = arena.Take<core::Vec3>(static_cast<std::size_t>(u.params.count));
+      if (!s) return NoMemory();
+      for (std::int32_t k = 0; k < u.params.count; ++k) {
+        if (!ReadRecord(in, scratch, kScratch, s[k], visit_vec3)) return Bad("team_slots");
+      }
+      u.params.team_slots = s;
+    }
+    if (!ReadRecord(in, scratch, kScratch, u.state, visit_state)) return Bad("initial state");
+    u.state_expected = arena.Take<std::uint8_t>(state_bytes);
+    if (!u.state_expected) return NoMemory();
+    Encoder e{u.state_expected};
+    VisitState(e, u.state);
+    if (map_words > 0) {
+      u.workspace = arena.Take<core::ControllerWorkspace>(1);
+      u.workspace_expected = arena.Take<std::uint8_t>(workspace_bytes);
+      if (!u.workspace || !u.workspace_expected) return NoMemory();
+      Encoder w{u.workspace_expected};
+      VisitWorkspace(w, *u.workspace);
+    }
+    u.params.workspace = u.workspace;
+  }
+
+  const std::size_t output_bytes = SizeOf([](Sizer& s) {
+    core::ControllerOutput o;
+    VisitOutput(s, o);
+  });
+  const auto visit_input = [](auto& v, core::ControllerInput& x) { VisitInput(v, x); };
+  const auto visit_message = [](auto& v, core::Message& m) { VisitMessage(v, m); };
+  const auto visit_beacon = [](auto& v, core::Beacon& b) { VisitBeacon(v, b); };
+
+  std::uint64_t tick = 0;
+  for (;; ++tick) {
+    std::uint8_t tag = 0;
+    if (!in.Value(&tag)) return Bad("end of trace");
+    if (tag == kTagEnd) {
+      std::uint64_t ticks = 0;
+      if (!in.Value(&ticks) || ticks != tick) return Bad("tick count");
+      result.status = ReplayStatus::kIdentical;
+      result.tick = tick;
+      return result;
+    }
+    if (tag != kTagTick) return Bad("tag");
+    std::uint32_t id = 0;
+    std::uint8_t flags = 0;
+    if (!in.Value(&id) || id >= count || !in.Value(&flags)) return Bad("tick");
+    Uav& u = uavs[id];
+    if (flags & kFlagMapHandedOver) {  // as the simulator does on the controller's first need
+      if (!u.workspace || u.plan) return Bad("map hand-over");
+      u.plan = arena.Take<core::PlanMap>(1);
+      std::uint16_t* words = arena.Take<std::uint16_t>(map_words);  // zeroed
+      if (!u.plan || !words) return NoMemory();
+      u.plan->words = words;
+      u.plan->word_count = map_words;
+      u.workspace->map.plan = u.plan;
+      ++result.maps;
+    }
+    core::ControllerInput input;
+    if (!ReadRecord(in, scratch, kScratch, input, visit_input)) return Bad("input");
+    if (input.inbox_count < 0 || input.inbox_count > kMaxInbox) return Bad("inbox");
+    if (input.beacon_count < 0 || input.beacon_count > core::kMaxBeacons) return Bad("beacons");
+    for (std::int32_t k = 0; k < input.inbox_count; ++k) {
+      if (!ReadRecord(in, scratch, kScratch, inbox[k], visit_message)) return Bad("inbox");
+    }
+    for (std::int32_t k = 0; k < input.beacon_count; ++k) {
+      if (!ReadRecord(in, scratch, kScratch, beacons[k], visit_beacon)) return Bad("beacons");
+    }
+    input.inbox = input.inbox_count > 0 ? inbox : nullptr;
+    input.beacons = input.beacon_count > 0 ? beacons : nullptr;
+
+    core::ControllerOutput output;
+    if (hooks.before) hooks.before(hooks.context);
+    core::ControllerStep(u.params, &u.state, input, &output);
+    if (hooks.after) hooks.after(hooks.context, id, output.decided);
+
+    const auto mismatch = [&](const char* field) {
+      result.status = ReplayStatus::kMismatch;
+      result.uav = id;
+      result.tick = tick;
+      result.decision = u.decisions;
+      result.field = field;
+      return result;
+    };
+    if (!in.Read(scratch, output_bytes)) return Bad("output");
+    Comparer co{scratch};
+    VisitOutput(co, output);
+    if (co.mismatch) return mismatch(co.mismatch);
+    std::uint8_t present = 0;
+    if (!in.Value(&present)) return Bad("state");
+    if (present && !in.Read(u.state_expected, state_bytes)) return Bad("state");
+    Comparer cs{u.state_expected};
+    VisitState(cs, u.state);
+    if (cs.mismatch) return mismatch(cs.mismatch);
+    if (u.workspace) {
+      if (!in.Value(&present)) return Bad("workspace");
+      // (the map's header is there once the map is: the record's size follows it)
+      const std::size_t n = u.plan ? workspace_bytes : SizeOf([&](Sizer& s) { VisitWorkspace(s, *u.workspace); });
+      if (present && !in.Read(u.workspace_expected, n)) return Bad("workspace");
+      Comparer cw{u.workspace_expected};
+      VisitWorkspace(cw, *u.workspace);
+      if (cw.mismatch) return mismatch(cw.mismatch);
+    }
+    if (output.decided) {
+      ++u.decisions;
+      ++result.decisions;
+    }
+  }
+}
+
+}  // namespace triflock::trace
