@@ -75,4 +75,33 @@ if [ "$target_digest" != "$host_digest" ]; then
   exit 1
 fi
 echo "firmware: the host flies the same outputs (digest ${host_digest#smoke:   digest of the outputs })"
+
+# shipped scenarios' traces (triflock run --trace, docs/onboard.md) replayed on the target: every
+# tick's outputs and state after bit for bit the host's; TIM2 counts the instructions of each
+# decision (-icount shift=0: one count a guest instruction)
+triflock=${TRIFLOCK:-build/triflock}
+if [ ! -x "$triflock" ]; then
+  echo "firmware: $triflock is not built (the README's first command builds it; or set TRIFLOCK)" >&2
+  exit 1
+fi
+for name in paper-five-uavs double-cup sealed-goal lossy-radio; do
+  dir=$build/replay/$name
+  mkdir -p "$dir"
+  status=0
+  "$triflock" run "scenarios/$name.yaml" -o "$dir/run" -q --trace "$dir/trace.bin" || status=$?
+  if [ "$status" -ge 2 ]; then
+    echo "firmware: triflock run --trace failed on $name (exit status $status)" >&2
+    exit 1
+  fi
+  status=0
+  (cd "$dir" && timeout 300 qemu-system-arm -M netduinoplus2 -nographic -icount shift=0 \
+    -semihosting-config enable=on,target=native -kernel "$OLDPWD/$build/replay.elf" </dev/null >replay.log 2>&1) ||
+    status=$?
+  sed "s/^replay:/replay $name:/" "$dir/replay.log"
+  if [ "$status" -ne 0 ] || ! grep -qx "replay: identical" "$dir/replay.log"; then
+    echo "firmware: the target's replay of $name differs from the host's (exit status $status)" >&2
+    exit 1
+  fi
+done
+arm-none-eabi-size "$build/replay.elf"
 echo "firmware: ok"

@@ -39,3 +39,15 @@ target_link_options(smoke PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld -Wl
 set_target_properties(smoke PROPERTIES SUFFIX .elf LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld
                       # the C driver links libgcc and newlib, no libstdc++ (cmake/toolchain-cortex-m4f.cmake)
                       LINKER_LANGUAGE C)
+
+# --- the trace replayer (docs/onboard.md): the host's replayer sources, unchanged
+file(GLOB TRIFLOCK_TRACE_SOURCES CONFIGURE_DEPENDS ${TRIFLOCK_ROOT}/src/trace/*.cpp)
+add_library(triflock_trace STATIC ${TRIFLOCK_TRACE_SOURCES})
+target_link_libraries(triflock_trace PUBLIC triflock_core)
+target_compile_options(triflock_trace PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
+add_executable(replay replay.cpp semihosting.cpp startup.S)
+target_link_libraries(replay PRIVATE triflock_trace triflock_core m)
+target_compile_options(replay PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${TRIFLOCK_WARNINGS}>)
+target_link_options(replay PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld -Wl,--print-memory-usage)
+set_target_properties(replay PROPERTIES SUFFIX .elf LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld
+                      LINKER_LANGUAGE C)

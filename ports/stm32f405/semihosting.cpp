@@ -6,6 +6,8 @@ namespace triflock::port {
 namespace {
 
 // operation numbers and reason codes of the ARM semihosting specification (v2.0)
+constexpr std::uint32_t kSysOpen = 0x01;
+constexpr std::uint32_t kSysRead = 0x06;
 constexpr std::uint32_t kSysWrite0 = 0x04;
 constexpr std::uint32_t kSysExit = 0x18;
 constexpr std::uint32_t kSysExitExtended = 0x20;
@@ -22,6 +24,22 @@ std::uint32_t Call(std::uint32_t operation, const void* argument) {
 }  // namespace
 
 void Write(const char* text) { Call(kSysWrite0, text); }
+
+int OpenForReading(const char* path) {
+  std::uint32_t length = 0;
+  while (path[length] != '\0') ++length;
+  // mode 1: "rb"
+  const std::uint32_t block[3] = {static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(path)), 1u, length};
+  return static_cast<int>(Call(kSysOpen, block));
+}
+
+unsigned long Read(int handle, void* buffer, unsigned long n) {
+  const std::uint32_t block[3] = {static_cast<std::uint32_t>(handle),
+                                  static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(buffer)),
+                                  static_cast<std::uint32_t>(n)};
+  const std::uint32_t left = Call(kSysRead, block);  // the bytes not read
+  return left <= n ? n - left : 0;
+}
 
 void WriteInt(long value) {
   char digits[24];

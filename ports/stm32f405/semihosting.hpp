@@ -12,6 +12,10 @@ void Write(const char* text);
 void WriteInt(long value);
 // Writes `value` as 8 hexadecimal digits.
 void WriteHex(unsigned long value);
+// SYS_OPEN for reading (binary): a handle, or -1.
+int OpenForReading(const char* path);
+// SYS_READ: reads up to n bytes; returns how many were read (0 at the end or on an error).
+unsigned long Read(int handle, void* buffer, unsigned long n);
 // Ends the program with `status` (0 success): SYS_EXIT_EXTENDED with ADP_Stopped_ApplicationExit
 // and the status; where that call is not served, the 32-bit SYS_EXIT (0 or 1 only).
 [[noreturn]] void Exit(int status);

@@ -1,0 +1,169 @@
+// The STM32F405 trace replayer (docs/onboard.md, "Trace and replay"): reads
+// trace.bin (a `triflock run --trace` file, in qemu's working folder) through
+// semihosting, replays every tick with the same core and the same replayer as
+// the host (src/trace/replay.cpp), and reports the first field that differs
+// (exit status 1) or "replay: identical" (0). Each ControllerStep is timed by
+// TIM2: under qemu-system-arm -icount shift=0 it counts one a guest
+// instruction (the cost of reading it, calibrated, is subtracted); a real
+// board counts cycles of its timer clock.
+#include <cstdint>
+
+#include "semihosting.hpp"
+#include "triflock/trace/trace.hpp"
+
+extern "C" std::uint32_t _ebss;    // stm32f405.ld: the end of .bss
+extern "C" std::uint32_t _estack;  // the top of RAM, where the stack starts
+
+namespace {
+
+using namespace triflock;
+
+// TIM2 (APB1): its counter free-running from 0 to 0xFFFFFFFF
+volatile std::uint32_t& Reg(std::uintptr_t address) { return *reinterpret_cast<volatile std::uint32_t*>(address); }
+constexpr std::uintptr_t kRccApb1Enr = 0x40023840u;
+constexpr std::uintptr_t kTim2 = 0x40000000u;
+constexpr std::uintptr_t kCr1 = 0x00u, kEgr = 0x14u, kCnt = 0x24u, kPsc = 0x28u, kArr = 0x2Cu;
+
+void StartTimer() {
+  Reg(kRccApb1Enr) |= 1u;  // TIM2EN
+  Reg(kTim2 + kPsc) = 0;
+  Reg(kTim2 + kArr) = 0xFFFFFFFFu;
+  Reg(kTim2 + kEgr) = 1u;  // UG: load the prescaler
+  Reg(kTim2 + kCr1) = 1u;  // CEN
+}
+inline std::uint32_t Now() { return Reg(kTim2 + kCnt); }
+
+// decisions' instructions: buckets of 8 up to 32,768, the rest counted over
+constexpr std::uint32_t kBucket = 8;
+constexpr std::uint32_t kBuckets = 4096;
+struct Costs {
+  std::uint32_t overhead = 0;
+  std::uint32_t start = 0;
+  std::uint32_t histogram[kBuckets] = {};
+  std::uint32_t over = 0;
+  std::uint32_t decisions = 0;
+  std::uint32_t worst = 0;       // a decision
+  std::uint32_t worst_tick = 0;  // any tick
+  std::uint64_t total = 0;
+};
+Costs g_costs;  // (the firmware's, not the core's: the core keeps no globals)
+
+// the arena: every UAV's parameters, state, workspace and map
+alignas(8) std::uint8_t g_arena[64 * 1024];
+
+void Before(void*) { g_costs.start = Now(); }
+void After(void*, std::uint32_t, bool decided) {
+  const std::uint32_t end = Now();
+  std::uint32_t n = end - g_costs.start;
+  n = n > g_costs.overhead ? n - g_costs.overhead : 0;
+  if (n > g_costs.worst_tick) g_costs.worst_tick = n;
+  if (!decided) return;
+  ++g_costs.decisions;
+  g_costs.total += n;
+  if (n > g_costs.worst) g_costs.worst = n;
+  if (n / kBucket < kBuckets) {
+    ++g_costs.histogram[n / kBucket];
+  } else {
+    ++g_costs.over;
+  }
+}
+
+// the smallest count with at least `share` (per mille) of the decisions at or below it
+std::uint32_t Quantile(std::uint32_t per_mille) {
+  const std::uint64_t want = (std::uint64_t{g_costs.decisions} * per_mille + 999) / 1000;
+  std::uint64_t seen = 0;
+  for (std::uint32_t b = 0; b < kBuckets; ++b) {
+    seen += g_costs.histogram[b];
+    if (seen >= want && want > 0) return b * kBucket + kBucket / 2;
+  }
+  return g_costs.worst;
+}
+
+constexpr std::uint32_t kPaint = 0xA5A5A5A5u;
+__attribute__((noinline)) void PaintStack() {
+  std::uint32_t sp;
+  asm volatile("mov %0, sp" : "=r"(sp));
+  for (std::uint32_t* p = &_ebss; reinterpret_cast<std::uintptr_t>(p) < sp - 64; ++p) *p = kPaint;
+}
+std::uint32_t StackUsed() {
+  const std::uint32_t* p = &_ebss;
+  while (p < &_estack && *p == kPaint) ++p;
+  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&_estack) - reinterpret_cast<std::uintptr_t>(p));
+}
+
+void Line(const char* name, unsigned long value) {
+  port::Write("replay:   ");
+  port::Write(name);
+  port::Write(" ");
+  port::WriteInt(static_cast<long>(value));
+  port::Write("\n");
+}
+
+}  // namespace
+
+int main() {
+  using namespace triflock::port;
+  const int handle = OpenForReading("trace.bin");
+  if (handle < 0) {
+    Write("replay: cannot open trace.bin\n");
+    return 2;
+  }
+  StartTimer();
+  {  // the cost of the two reads round an empty interval
+    const std::uint32_t a = Now();
+    const std::uint32_t b = Now();
+    g_costs.overhead = b - a;
+  }
+  std::uint32_t loop_counts = 0;
+  {  // the timer's rate: a loop of 2,000 instructions (subs, bne a turn)
+    const std::uint32_t a = Now();
+    std::uint32_t n = 1000;
+    asm volatile("1: subs %0, %0, #1\n bne 1b" : "+r"(n) : : "cc");
+    loop_counts = Now() - a - g_costs.overhead;
+  }
+  trace::Source source;
+  source.read = [](void* context, std::uint8_t* buffer, std::size_t n) -> std::size_t {
+    return Read(*static_cast<int*>(context), buffer, n);
+  };
+  int h = handle;
+  source.context = &h;
+  trace::ReplayHooks hooks;
+  hooks.before = Before;
+  hooks.after = After;
+  PaintStack();
+  const trace::ReplayResult r = trace::Replay(source, g_arena, sizeof g_arena, hooks);
+  const std::uint32_t stack = StackUsed();
+  Line("UAVs", r.uavs);
+  Line("planning maps", r.maps);
+  Line("ticks", static_cast<unsigned long>(r.tick));
+  Line("decisions", g_costs.decisions);
+  Line("instructions a decision, median", Quantile(500));
+  Line("instructions a decision, p99", Quantile(990));
+  Line("instructions a decision, worst", g_costs.worst);
+  Line("instructions a decision, mean", g_costs.decisions ? static_cast<unsigned long>(g_costs.total / g_costs.decisions) : 0);
+  Line("instructions a tick, worst", g_costs.worst_tick);
+  Line("timer read overhead", g_costs.overhead);
+  Line("timer counts for 2000 instructions", loop_counts);
+  Line("stack used (bytes)", stack);
+  Line("sizeof(ControllerState)", sizeof(core::ControllerState));
+  switch (r.status) {
+    case trace::ReplayStatus::kIdentical: Write("replay: identical\n"); return 0;
+    case trace::ReplayStatus::kMismatch:
+      Write("replay: MISMATCH: UAV ");
+      WriteInt(static_cast<long>(r.uav));
+      Write(", tick ");
+      WriteInt(static_cast<long>(r.tick));
+      Write(" (its decision ");
+      WriteInt(static_cast<long>(r.decision));
+      Write("), field ");
+      Write(r.field ? r.field : "?");
+      Write("\n");
+      return 1;
+    case trace::ReplayStatus::kNoMemory: Write("replay: the trace needs more memory than the arena\n"); return 2;
+    case trace::ReplayStatus::kBadTrace: break;
+  }
+  Write("replay: not a triflock trace: ");
+  Write(r.field ? r.field : "?");
+  Write("\n");
+  return 2;
+}
