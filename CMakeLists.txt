@@ -41,13 +41,16 @@ set(TRIFLOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-c
 file(GLOB TRIFLOCK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(triflock_core STATIC ${TRIFLOCK_CORE_SOURCES})
 target_include_directories(triflock_core PUBLIC include)
-target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
+# -ffp-contract=off: no fused multiply-adds, on a host with FMA as on the target (docs/onboard.md)
+target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno
+                       -ffp-contract=off)
 
 # --- controller traces' replayer: freestanding like the core (ports/stm32f405 builds it too)
 file(GLOB TRIFLOCK_TRACE_SOURCES CONFIGURE_DEPENDS src/trace/*.cpp)
 add_library(triflock_trace STATIC ${TRIFLOCK_TRACE_SOURCES})
 target_link_libraries(triflock_trace PUBLIC triflock_core)
-target_compile_options(triflock_trace PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
+target_compile_options(triflock_trace PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno
+                       -ffp-contract=off)
 
 # --- simulator
 file(GLOB TRIFLOCK_SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)
