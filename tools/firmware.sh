@@ -40,6 +40,17 @@ if [ "$globals" != 0 ]; then
   echo "firmware: the core's objects hold $globals bytes of .data/.bss (globals)" >&2
   fail=1
 fi
+# no libm on the decision path: only the set-up (the formation plan's slots, formation.cpp; the
+# parameters derived from a scenario, rules.cpp) may call it (docs/onboard.md)
+libm='^(sin|cos|tan|asin|acos|atan|atan2|sqrt|ceil|floor|round|lround|trunc|fmod|exp|log|pow|hypot)f?$'
+for object in $(arm-none-eabi-ar t "$core"); do
+  case $object in formation.cpp.obj | rules.cpp.obj) continue ;; esac
+  calls=$(arm-none-eabi-nm -u "$core" | awk -v o="$object:" '/:$/ { cur = $1 } cur == o && NF == 2 { print $2 }')
+  if bad=$(grep -E "$libm" <<<"$calls"); then
+    echo "firmware: $object (the decision path) calls libm: $(tr '\n' ' ' <<<"$bad")" >&2
+    fail=1
+  fi
+done
 echo "firmware: the core calls outside itself: $(grep -v '^_ZN8triflock' <<<"$core_calls" | tr '\n' ' ')"
 [ "$fail" -eq 0 ] || exit 1
 

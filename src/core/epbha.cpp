@@ -2,7 +2,6 @@
 // (docs/algorithm.md §4): the obstacle classes' maneuvers (pass over, back
 // out), Bug-style boundary following and the escape rules that keep it from
 // looping (hit points, Brent's cycle detection, turning round, the XZ fallback).
-#include <cmath>
 
 #include "controller_internal.hpp"
 
@@ -31,8 +30,13 @@ int CyclicIndex(const Plane& plane, Dir d) {
 Dir Rotate(const Plane& plane, Dir d, int turns) { return Cyclic(plane, CyclicIndex(plane, d) + turns + 4); }
 
 std::int16_t StepsFor(double distance_m, double step_m) {
-  const double n = std::ceil(distance_m / step_m - 1e-6);
-  return static_cast<std::int16_t>(n < 0 ? 0 : (n > 1000 ? 1000 : n));
+  // the ceiling of x in [0, 1000], without libm on the decision path (docs/onboard.md)
+  const double x = distance_m / step_m - 1e-6;
+  if (!(x > 0.0)) return 0;
+  if (x >= 1000.0) return 1000;
+  auto n = static_cast<std::int16_t>(x);  // x > 0: truncation is the floor
+  if (static_cast<double>(n) < x) ++n;
+  return n;
 }
 
 // Boundary following goes on along the other side: the opposite heading.
