@@ -100,6 +100,25 @@ ReplayResult Bad(const char* what) {
   return r;
 }
 
+
+// One array a UAV's parameters point to: a presence byte, then `count`
+// records; *out is the array, or null when the trace has none.
+enum class ArrayRead : std::uint8_t { kOk, kBad, kNoMemory };
+template <class T, class F>
+ArrayRead ReadArray(Reader& in, Arena& arena, std::uint8_t* scratch, std::int32_t count, F visit, const T** out) {
+  *out = nullptr;
+  std::uint8_t present = 0;
+  if (!in.Value(&present) || (present && count < 0)) return ArrayRead::kBad;
+  if (!present) return ArrayRead::kOk;
+  T* items = arena.Take<T>(static_cast<std::size_t>(count));
+  if (!items) return ArrayRead::kNoMemory;
+  for (std::int32_t k = 0; k < count; ++k) {
+    if (!ReadRecord(in, scratch, kScratch, items[k], visit)) return ArrayRead::kBad;
+  }
+  *out = items;
+  return ArrayRead::kOk;
+}
+
 }  // namespace
 
 ReplayResult Replay(const Source& source, std::uint8_t* arena_base, std::size_t arena_bytes, const ReplayHooks& hooks) {
@@ -133,37 +152,23 @@ ReplayResult Replay(const Source& source, std::uint8_t* arena_base, std::size_t 
   for (std::uint32_t i = 0; i < count; ++i) {
     Uav& u = uavs[i];
     if (!ReadRecord(in, scratch, kScratch, u.params, visit_params)) return Bad("params");
-    std::uint8_t present = 0;
     // the arrays the parameters point to: waypoints, links, team slots
-    if (!in.Value(&present)) return Bad("waypoints");
-    if (present) {
-      if (u.params.waypoint_count < 0) return Bad("waypoints");
-      core::Vec3* w = arena.Take<core::Vec3>(static_cast<std::size_t>(u.params.waypoint_count));
-      if (!w) return NoMemory();
-      for (std::int32_t k = 0; k < u.params.waypoint_count; ++k) {
-        if (!ReadRecord(in, scratch, kScratch, w[k], visit_vec3)) return Bad("waypoints");
-      }
-      u.params.waypoints = w;
+    const core::Vec3* waypoints = nullptr;
+    const core::FormationLink* links = nullptr;
+    const core::Vec3* slots = nullptr;
+    const ArrayRead reads[3] = {
+        ReadArray(in, arena, scratch, u.params.waypoint_count, visit_vec3, &waypoints),
+        ReadArray(in, arena, scratch, u.params.count, visit_link, &links),
+        ReadArray(in, arena, scratch, u.params.count, visit_vec3, &slots),
+    };
+    constexpr const char* kArrays[3] = {"waypoints", "links", "team_slots"};
+    for (int k = 0; k < 3; ++k) {
+      if (reads[k] == ArrayRead::kNoMemory) return NoMemory();
+      if (reads[k] == ArrayRead::kBad) return Bad(kArrays[k]);
     }
-    if (!in.Value(&present)) return Bad("links");
-    if (present) {
-      if (u.params.count < 0) return Bad("links");
-      core::FormationLink* l = arena.Take<core::FormationLink>(static_cast<std::size_t>(u.params.count));
-      if (!l) return NoMemory();
-      for (std::int32_t k = 0; k < u.params.count; ++k) {
-        if (!ReadRecord(in, scratch, kScratch, l[k], visit_link)) return Bad("links");
-      }
-      u.params.links = l;
-    }
-    if (!in.Value(&present)) return Bad("team_slots");
-    if (present) {
-      core::Vec3* s = arena.Take<core::Vec3>(static_cast<std::size_t>(u.params.count));
-      if (!s) return NoMemory();
-      for (std::int32_t k = 0; k < u.params.count; ++k) {
-        if (!ReadRecord(in, scratch, kScratch, s[k], visit_vec3)) return Bad("team_slots");
-      }
-      u.params.team_slots = s;
-    }
+    u.params.waypoints = waypoints;
+    u.params.links = links;
+    u.params.team_slots = slots;
     if (!ReadRecord(in, scratch, kScratch, u.state, visit_state)) return Bad("initial state");
     u.state_expected = arena.Take<std::uint8_t>(state_bytes);
     if (!u.state_expected) return NoMemory();
