@@ -9,10 +9,8 @@
 #include <cstdint>
 
 #include "semihosting.hpp"
+#include "stack_paint.hpp"
 #include "triflock/trace/trace.hpp"
-
-extern "C" std::uint32_t _ebss;    // stm32f405.ld: the end of .bss
-extern "C" std::uint32_t _estack;  // the top of RAM, where the stack starts
 
 namespace {
 
@@ -77,18 +75,6 @@ std::uint32_t Quantile(std::uint32_t per_mille) {
     if (seen >= want && want > 0) return b * kBucket + kBucket / 2;
   }
   return g_costs.worst;
-}
-
-constexpr std::uint32_t kPaint = 0xA5A5A5A5u;
-__attribute__((noinline)) void PaintStack() {
-  std::uint32_t sp;
-  asm volatile("mov %0, sp" : "=r"(sp));
-  for (std::uint32_t* p = &_ebss; reinterpret_cast<std::uintptr_t>(p) < sp - 64; ++p) *p = kPaint;
-}
-std::uint32_t StackUsed() {
-  const std::uint32_t* p = &_ebss;
-  while (p < &_estack && *p == kPaint) ++p;
-  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&_estack) - reinterpret_cast<std::uintptr_t>(p));
 }
 
 void Line(const char* name, unsigned long value) {

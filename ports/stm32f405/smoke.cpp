@@ -4,29 +4,11 @@
 #include <cstdint>
 
 #include "semihosting.hpp"
+#include "stack_paint.hpp"
 #include "smoke_checks.hpp"
 #include "triflock/core/controller.hpp"
 
-extern "C" std::uint32_t _ebss;   // stm32f405.ld: the end of .bss
-extern "C" std::uint32_t _estack;  // the top of RAM, where the stack starts
-
 namespace {
-
-constexpr std::uint32_t kPaint = 0xA5A5A5A5u;
-
-// Paints the free RAM between .bss and the stack pointer (less a margin for this frame) so that
-// StackUsed can find the deepest the stack reached.
-__attribute__((noinline)) void PaintStack() {
-  std::uint32_t sp;
-  asm volatile("mov %0, sp" : "=r"(sp));
-  for (std::uint32_t* p = &_ebss; reinterpret_cast<std::uintptr_t>(p) < sp - 64; ++p) *p = kPaint;
-}
-
-std::uint32_t StackUsed() {
-  const std::uint32_t* p = &_ebss;
-  while (p < &_estack && *p == kPaint) ++p;
-  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&_estack) - reinterpret_cast<std::uintptr_t>(p));
-}
 
 void Line(const char* name, long value, const char* unit = "") {
   using namespace triflock::port;
