@@ -42,8 +42,16 @@ file(GLOB TRIFLOCK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(triflock_core STATIC ${TRIFLOCK_CORE_SOURCES})
 target_include_directories(triflock_core PUBLIC include)
 # -ffp-contract=off: no fused multiply-adds, on a host with FMA as on the target (docs/onboard.md)
+# -fsingle-precision-constant -Wdouble-promotion: the core computes in float, no literal or
+# promotion brings in double (docs/onboard.md)
 target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno
                        -ffp-contract=off)
+# the decision path (all but the set-up: formation.cpp's slot offsets and rules.cpp's parameters,
+# computed once in double)
+set(TRIFLOCK_DECISION_SOURCES ${TRIFLOCK_CORE_SOURCES})
+list(FILTER TRIFLOCK_DECISION_SOURCES EXCLUDE REGEX "/(formation|rules)\\.cpp$")
+set_source_files_properties(${TRIFLOCK_DECISION_SOURCES} PROPERTIES COMPILE_OPTIONS
+                            "-fsingle-precision-constant;-Wdouble-promotion")
 
 # --- controller traces' replayer: freestanding like the core (ports/stm32f405 builds it too)
 file(GLOB TRIFLOCK_TRACE_SOURCES CONFIGURE_DEPENDS src/trace/*.cpp)

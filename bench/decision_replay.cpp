@@ -44,7 +44,7 @@ class RecordingSwarm final : public sim::SwarmController {
     words_.assign(workspaces_.size(), {});
     map_words_ = static_cast<std::uint32_t>(world.def.planner.memory_kib) * 512u;
     for (std::int32_t i = 0; i < world.count; ++i) {
-      core::ControllerInit(world.Params(i), world.starts[static_cast<std::size_t>(i)],
+      core::ControllerInit(world.Params(i), core::ToCore(world.starts[static_cast<std::size_t>(i)]),
                            &states_[static_cast<std::size_t>(i)]);
     }
   }

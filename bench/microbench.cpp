@@ -57,7 +57,7 @@ void ControllerFlying(benchmark::State& state) {
   core::ControllerOutput out;
   in.position = s.target;
   core::ControllerStep(params, &s, in, &out);  // decides: the target moves on
-  in.position = {s.target.x - 0.05, s.target.y, s.target.z};
+  in.position = {s.target.x - 0.05f, s.target.y, s.target.z};
   for (auto _ : state) {
     core::ControllerStep(params, &s, in, &out);
     benchmark::DoNotOptimize(out);
@@ -74,26 +74,26 @@ void SixSensorQuery(benchmark::State& state) {
   options.obstacles = state.range(0);
   const io::BenchWorldDef def = io::MakeBenchWorld(options);
   const sim::ObstacleIndex index(def.base.obstacles, def.base.arena, def.base.sensors.range + def.base.uav.radius);
-  const double half = def.base.sensors.fov_deg * 0.5 * core::kPi / 180.0;
+  const double half = def.base.sensors.fov_deg * 0.5 * core::kPiD / 180.0;
   const double tan_half = std::tan(half);
   const double sin_half = std::sin(half);
   const double range = def.base.sensors.range;
   // points near the pillars (within 1 m), where the sensors see something
   std::mt19937_64 rng(5);
-  std::vector<core::Vec3> points;
+  std::vector<sim::Vec3> points;
   const sim::Vec3 size = def.base.arena.max - def.base.arena.min;
   while (points.size() < 4096) {
     const sim::Box& b = def.base.obstacles[rng() % def.base.obstacles.size()];
     const double u = sim::UnitFromBits(rng());
     const double v = sim::UnitFromBits(rng());
-    const core::Vec3 p{b.min.x - 1.0 + (b.max.x - b.min.x + 2.0) * u, b.min.y - 1.0 + (b.max.y - b.min.y + 2.0) * v,
+    const sim::Vec3 p{b.min.x - 1.0 + (b.max.x - b.min.x + 2.0) * u, b.min.y - 1.0 + (b.max.y - b.min.y + 2.0) * v,
                        1.5};
     if (p.x > def.base.arena.min.x && p.x < def.base.arena.min.x + size.x && !sim::Contains(b, p)) points.push_back(p);
   }
   std::size_t k = 0;
   std::int64_t boxes = 0;
   for (auto _ : state) {
-    const core::Vec3 p = points[k++ & 4095];
+    const sim::Vec3 p = points[k++ & 4095];
     double best[core::kDirCount];
     sim::SenseArena(def.base.arena, p, sin_half, best);
     const auto near = index.Near(p);

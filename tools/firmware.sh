@@ -40,7 +40,7 @@ if [ "$globals" != 0 ]; then
   echo "firmware: the core's objects hold $globals bytes of .data/.bss (globals)" >&2
   fail=1
 fi
-# no libm on the decision path: only the set-up (the formation plan's slots, formation.cpp; the
+# no libm and no double on the decision path: only the set-up (the formation plan's slots, formation.cpp; the
 # parameters derived from a scenario, rules.cpp) may call it (docs/onboard.md)
 libm='^(sin|cos|tan|asin|acos|atan|atan2|sqrt|ceil|floor|round|lround|trunc|fmod|exp|log|pow|hypot)f?$'
 for object in $(arm-none-eabi-ar t "$core"); do
@@ -48,6 +48,12 @@ for object in $(arm-none-eabi-ar t "$core"); do
   calls=$(arm-none-eabi-nm -u "$core" | awk -v o="$object:" '/:$/ { cur = $1 } cur == o && NF == 2 { print $2 }')
   if bad=$(grep -E "$libm" <<<"$calls"); then
     echo "firmware: $object (the decision path) calls libm: $(tr '\n' ' ' <<<"$bad")" >&2
+    fail=1
+  fi
+  # ... and no double precision: the core computes in float on the FPU (libgcc's software doubles
+  # are __aeabi_d* and the conversions to and from double)
+  if bad=$(grep -E '^__aeabi_(d[a-z0-9]+|[a-z0-9]+2d)$' <<<"$calls"); then
+    echo "firmware: $object (the decision path) computes in double: $(tr '\n' ' ' <<<"$bad")" >&2
     fail=1
   fi
 done
@@ -75,8 +81,17 @@ if [ "$status" -ne 0 ] || ! grep -qx "smoke: ok" "$log"; then
 fi
 # the same flight on the host: the same outputs, bit for bit
 host=$build/host-smoke
-g++ -std=c++20 -O2 -ffp-contract=off -fno-math-errno -Iinclude -Iports/stm32f405 -o "$host" \
-  ports/stm32f405/host_smoke.cpp ports/stm32f405/smoke_checks.cpp src/core/*.cpp
+# (the core's flags of CMakeLists.txt: the decision path in single-precision constants, the set-up
+# in formation.cpp and rules.cpp in double)
+objects=()
+for source in ports/stm32f405/host_smoke.cpp ports/stm32f405/smoke_checks.cpp src/core/*.cpp; do
+  flags=()
+  case $source in src/core/formation.cpp | src/core/rules.cpp) ;; src/core/*) flags=(-fsingle-precision-constant) ;; esac
+  object=$build/host-$(basename "$source" .cpp).o
+  g++ -std=c++20 -O2 -ffp-contract=off -fno-math-errno "${flags[@]}" -Iinclude -Iports/stm32f405 -c "$source" -o "$object"
+  objects+=("$object")
+done
+g++ -o "$host" "${objects[@]}"
 "$host" >"$build/host-smoke.log" || { cat "$build/host-smoke.log"; echo "firmware: the smoke flight failed on the host" >&2; exit 1; }
 target_digest=$(grep "digest of the outputs" "$log")
 host_digest=$(grep "digest of the outputs" "$build/host-smoke.log")

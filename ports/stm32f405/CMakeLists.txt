@@ -29,6 +29,10 @@ file(GLOB TRIFLOCK_CORE_SOURCES CONFIGURE_DEPENDS ${TRIFLOCK_ROOT}/src/core/*.cp
 add_library(triflock_core STATIC ${TRIFLOCK_CORE_SOURCES})
 target_include_directories(triflock_core PUBLIC ${TRIFLOCK_ROOT}/include)
 target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
+set(TRIFLOCK_DECISION_SOURCES ${TRIFLOCK_CORE_SOURCES})
+list(FILTER TRIFLOCK_DECISION_SOURCES EXCLUDE REGEX "/(formation|rules)\\.cpp$")
+set_source_files_properties(${TRIFLOCK_DECISION_SOURCES} PROPERTIES COMPILE_OPTIONS
+                            "-fsingle-precision-constant;-Wdouble-promotion")
 
 # --- the smoke firmware
 add_executable(smoke smoke.cpp smoke_checks.cpp semihosting.cpp startup.S)

@@ -14,15 +14,15 @@ namespace {
 using core::Mode;
 using core::Vec3;
 
-constexpr double kDt = 0.02;               // s, the simulator's default tick
+constexpr core::Real kDt = 0.02f;               // s, the simulator's default tick
 constexpr std::int32_t kFreeTicks = 250;   // 5 s of free space
 constexpr std::int32_t kObstacleTicks = 100;  // the front reading stays 2 s
 constexpr std::int32_t kTotalTicks = 900;
-constexpr double kFrontReading = 0.3;      // m, below the block distance (0.39 m)
+constexpr core::Real kFrontReading = 0.3f;      // m, below the block distance (0.39 m)
 
 bool IsAvoid(Mode m) { return m == Mode::kAvoidEasy || m == Mode::kAvoidMedium || m == Mode::kAvoidHard; }
 
-std::int32_t Mm(double metres) { return static_cast<std::int32_t>(metres * 1000.0 + (metres < 0 ? -0.5 : 0.5)); }
+std::int32_t Mm(core::Real metres) { return static_cast<std::int32_t>(metres * 1000.0f + (metres < 0 ? -0.5f : 0.5f)); }
 
 void Mix(std::uint32_t* h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -30,9 +30,9 @@ void Mix(std::uint32_t* h, const void* data, std::size_t n) {
 }
 
 void MixOutput(std::uint32_t* h, const core::ControllerOutput& o) {
-  Mix(h, &o.target.x, sizeof(double));
-  Mix(h, &o.target.y, sizeof(double));
-  Mix(h, &o.target.z, sizeof(double));
+  Mix(h, &o.target.x, sizeof(core::Real));
+  Mix(h, &o.target.y, sizeof(core::Real));
+  Mix(h, &o.target.z, sizeof(core::Real));
   const unsigned char bytes[2] = {static_cast<unsigned char>(o.mode), static_cast<unsigned char>(o.send)};
   Mix(h, bytes, sizeof bytes);
 }
@@ -41,13 +41,13 @@ void MixOutput(std::uint32_t* h, const core::ControllerOutput& o) {
 // a tick, landing exactly on it.
 Vec3 Fly(Vec3 at, const core::ControllerOutput& o) {
   const Vec3 e = o.target - at;
-  const double dist = std::sqrt(core::Dot(e, e));
-  const double reach = o.speed_mps * kDt;
-  if (dist <= reach + 1e-9) return o.target;
+  const core::Real dist = std::sqrt(core::Dot(e, e));
+  const core::Real reach = o.speed_mps * kDt;
+  if (dist <= reach + 1e-6f) return o.target;
   return at + (reach / dist) * e;
 }
 
-double Dist(Vec3 a, Vec3 b) {
+core::Real Dist(Vec3 a, Vec3 b) {
   const Vec3 d = a - b;
   return core::Abs(d.x) + core::Abs(d.y) + core::Abs(d.z);  // Manhattan: lattice moves
 }
@@ -67,20 +67,23 @@ SmokeResult RunSmoke() {
   // the parameters every UAV shares, from the scenario's values, as src/sim/world.cpp derives them
   const core::ScenarioValues values;  // the scenario defaults: d 0.1 m, S_d 0.5 m, 0.5 m/s, I_d 1 m, 30 deg
   const core::ControllerParams base = core::DeriveControllerParams(values);
-  const double half_angle = values.half_angle_deg * core::kPi / 180.0;
+  const double half_angle = values.half_angle_deg * core::kPiD / 180.0;
 
   // a team of two: the lattice plan, its slots, the team goal 6 m ahead
   constexpr std::int32_t kCount = 2;
   core::FormationLink links[kCount];
   core::LatticeFormation(kCount, links);
+  core::Vec3d slots_d[kCount];  // (set-up in double, rounded once)
   Vec3 slots[kCount];
   std::int32_t scratch[kCount];
   if (!core::IsFormationTree(kCount, links, scratch)) fail("the lattice plan of two is a tree", -1);
-  core::SlotPositions(kCount, links, values.spacing_m, half_angle, slots, scratch);
-  const Vec3 start{0.0, 0.0, 1.2};
-  const Vec3 goal{6.0, 0.0, 1.2};
+  core::SlotPositions(kCount, links, values.spacing_m, half_angle, slots_d, scratch);
+  for (std::int32_t i = 0; i < kCount; ++i) slots[i] = core::ToCore(slots_d[i]);
+  const Vec3 start{0.0f, 0.0f, 1.2f};
+  const Vec3 goal{6.0f, 0.0f, 1.2f};
   const Vec3 waypoints[1] = {goal};
   Vec3 starts[kCount] = {start, start + slots[1]};  // the follower starts on its slot
+  const core::Vec3d starts_d[kCount] = {core::ToWorld(starts[0]), core::ToWorld(starts[1])};
   const double layer_m = core::LayerHeight(values);
 
   core::ControllerParams params[kCount];
@@ -89,8 +92,8 @@ SmokeResult RunSmoke() {
     p = base;
     p.id = i;
     p.leader = links[i].leader;
-    p.slot_offset = p.leader < 0 ? Vec3{} : core::SlotOffset(links[i].side, values.spacing_m, half_angle);
-    p.layer_offset_m = static_cast<double>(core::PlanLayer(values, slots[i].y)) * layer_m;
+    p.slot_offset = p.leader < 0 ? Vec3{} : core::ToCore(core::SlotOffset(links[i].side, values.spacing_m, half_angle));
+    p.layer_offset_m = static_cast<core::Real>(static_cast<double>(core::PlanLayer(values, slots[i].y)) * layer_m);
     p.relays = i == 0;  // UAV 0 leads UAV 1
     p.waypoints = waypoints;
     p.waypoint_count = 1;
@@ -98,10 +101,11 @@ SmokeResult RunSmoke() {
     p.team_slots = slots;
     p.count = kCount;
     p.team_first = 0;
-    p.depart_time_s = i == 0 ? core::TeamDepartTime(values, start, slots, starts, kCount) : 0.0;
+    p.depart_time_s =
+        i == 0 ? static_cast<core::Real>(core::TeamDepartTime(values, core::ToWorld(start), slots_d, starts_d, kCount)) : 0.0f;
   }
   // followers on their slots: the leader waits only the fixed 2 s of assembly (docs/algorithm.md §5)
-  const double depart_s = params[0].depart_time_s;
+  const core::Real depart_s = params[0].depart_time_s;
   if (depart_s != 2.0) fail("a follower on its slot: the leader departs after the 2 s of assembly", -1);
   if (params[1].slot_offset.x >= 0.0) fail("the follower's slot is behind its leader", -1);
 
@@ -116,13 +120,13 @@ SmokeResult RunSmoke() {
   std::int32_t radio_count = 0;
   core::Message last_position_message;
   bool has_position_message = false;
-  double last_goal_distance = Dist(start, goal);
+  core::Real last_goal_distance = Dist(start, goal);
   r.leader_x_start_mm = Mm(start.x);
   r.follower_x_start_mm = Mm(starts[1].x);
   std::int32_t obstacle_end = -1;
 
   for (std::int32_t tick = 0; tick < kTotalTicks; ++tick) {
-    const double now = tick * kDt;
+    const core::Real now = static_cast<core::Real>(tick) * kDt;
     // the obstacle: a front reading from the first lattice point the leader stands on after the
     // free stretch, for kObstacleTicks (a wall 0.3 m ahead of where it stopped)
     if (r.obstacle_tick < 0 && tick >= kFreeTicks && position[0] == state[0].target) {
@@ -164,8 +168,8 @@ SmokeResult RunSmoke() {
       } else if (lead.mode != Mode::kCruise) {
         fail("the leader cruises in free space", tick);
       }
-      const double d = Dist(lead.target, goal);
-      if (d > last_goal_distance + 1e-9) fail("in free space the leader's target never moves away from the goal", tick);
+      const core::Real d = Dist(lead.target, goal);
+      if (d > last_goal_distance + 1e-6f) fail("in free space the leader's target never moves away from the goal", tick);
       last_goal_distance = d;
       if (position_sent) ++r.positions_free;
       if (IsAvoid(out[1].mode)) fail("the follower avoids nothing in free space", tick);

@@ -19,7 +19,7 @@ void SetTarget(const ControllerParams& params, ControllerState* state, Vec3 at, 
   state->target = at + params.step_m * UnitOf(d);
 }
 
-double SpeedFor(const ControllerParams& params, const ControllerState& state) {
+Real SpeedFor(const ControllerParams& params, const ControllerState& state) {
   return state.boosting ? params.speed_mps * params.boost : params.speed_mps;
 }
 
@@ -39,14 +39,14 @@ void UpdateLayer(const ControllerParams& params, ControllerState* state, Phase p
 
 // The goal is reached: the team leader goes on to its next waypoint or
 // dissolves the formation at the last; anyone else holds.
-Decision GoalReached(const ControllerParams& params, ControllerState* state, double now, Vec3 at) {
+Decision GoalReached(const ControllerParams& params, ControllerState* state, Real now, Vec3 at) {
   ResetManeuver(state);
   if (LeadsTeam(*state) && !state->dissolved) {
     state->phase = Phase::kXY;  // a new goal starts with the XY search
     state->hold_z = at.z;
     if (state->waypoint + 1 < params.waypoint_count) {
       ++state->waypoint;
-      state->best_cost = 1e300;
+      state->best_cost = kHuge;
       state->stall = 0;
       return Hover(Mode::kCruise);
     }
@@ -115,12 +115,12 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
 
 // m^2, squared distance from p to the way of a neighbour's beacon (the segment
 // from where it was to where it flies)
-double BeaconDistance2(Vec3 p, const Beacon& b) {
+Real BeaconDistance2(Vec3 p, const Beacon& b) {
   const Vec3 a = b.position.ToVec3();
   const Vec3 ab = b.target.ToVec3() - a;
   const Vec3 ap = p - a;
-  const double len2 = Dot(ab, ab);
-  double t = len2 > kEps ? Dot(ap, ab) / len2 : 0.0;
+  const Real len2 = Dot(ab, ab);
+  Real t = len2 > kEps ? Dot(ap, ab) / len2 : 0.0;
   t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
   const Vec3 d = ap - t * ab;
   return Dot(d, d);
@@ -130,14 +130,14 @@ double BeaconDistance2(Vec3 p, const Beacon& b) {
 // half-way, nearer than params.separation_m to a neighbour's way and nearer
 // than this UAV is now (moving away is always allowed).
 bool BeaconBlocks(const ControllerParams& params, const ControllerInput& input, Vec3 from, Vec3 to) {
-  const double sep2 = params.separation_m * params.separation_m;
+  const Real sep2 = params.separation_m * params.separation_m;
   const Vec3 mid = 0.5 * (from + to);
   for (std::int32_t k = 0; k < input.beacon_count; ++k) {
     const Beacon& b = input.beacons[k];
     if (static_cast<std::int32_t>(b.sender) == params.id) continue;
-    const double now = BeaconDistance2(from, b);
-    const double end = BeaconDistance2(to, b);
-    const double half = BeaconDistance2(mid, b);
+    const Real now = BeaconDistance2(from, b);
+    const Real end = BeaconDistance2(to, b);
+    const Real half = BeaconDistance2(mid, b);
     if ((end < sep2 && end < now) || (half < sep2 && half < now)) return true;
   }
   return false;
@@ -157,14 +157,14 @@ void InFlightReflex(const ControllerParams& params, ControllerState* state, cons
   }
   bool abort = false;
   for (int d = 0; d < kDirCount && travel >= 0 && !abort && !state->returning; ++d) {
-    const double reading = input.sensors.range_m[d];
+    const Real reading = input.sensors.range_m[d];
     if (!ActiveReading(params, reading)) continue;
     const Dir dir = static_cast<Dir>(d);
     if (d == travel) {
-      const double along = delta[AxisOf(dir)] * SignOf(dir);
-      abort = reading < params.block_distance_m - (params.step_m - along) - 1e-6;
+      const Real along = delta[AxisOf(dir)] * SignOf(dir);
+      abort = reading < params.block_distance_m - (params.step_m - along) - kEps;
     } else if (dir != Opposite(static_cast<Dir>(travel))) {
-      abort = reading < params.keep_out_m;
+      abort = reading < params.keep_out_m - kEps;
     }
   }
   // a neighbour's beacon says it flies into the way of this move
@@ -192,7 +192,7 @@ void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState*
   state->origin = start;
   state->hold_z = start.z;
   state->hold_x = start.x;
-  state->best_cost = 1e300;
+  state->best_cost = kHuge;
   state->mode = Mode::kWait;
   state->started = false;
   state->root = params.leader < 0;
@@ -202,8 +202,8 @@ void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState*
 namespace {
 
 // a lattice coordinate in whole steps, wrapped to 16 bits
-std::int16_t Steps(double v, double step) {
-  const double u = v / step;
+std::int16_t Steps(Real v, Real step) {
+  const Real u = v / step;
   const auto i = static_cast<std::int64_t>(u + (u >= 0.0 ? 0.5 : -0.5));
   return static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint64_t>(i) & 0xFFFFu));
 }
@@ -220,7 +220,7 @@ bool AnyReflexPlace(const ReflexMemory& r) {
 }
 
 // docs/algorithm.md §12 "Reflex memory": the move in `dir` turned back at `at`
-void RememberReflexPlace(ReflexMemory* r, const std::int16_t* at, int dir, double now) {
+void RememberReflexPlace(ReflexMemory* r, const std::int16_t* at, int dir, Real now) {
   int k = 0;
   while (k < kReflexPlaces && !(r->once[k] != 0 && SamePlace(r->place[k], at))) ++k;
   if (k == kReflexPlaces) {  // a new place, in the oldest slot
@@ -235,10 +235,10 @@ void RememberReflexPlace(ReflexMemory* r, const std::int16_t* at, int dir, doubl
   r->until_s[k] = static_cast<float>(now + kReflexPlaceS);
 }
 
-void BlockReflexPlaces(ReflexMemory& r, const std::int16_t* at, double now, Perception* p) {
+void BlockReflexPlaces(ReflexMemory& r, const std::int16_t* at, Real now, Perception* p) {
   for (int k = 0; k < kReflexPlaces; ++k) {
     if (r.once[k] == 0) continue;
-    if (static_cast<double>(r.until_s[k]) <= now) {
+    if (static_cast<Real>(r.until_s[k]) <= now) {
       r.once[k] = r.dirs[k] = 0;
       continue;
     }

@@ -19,7 +19,8 @@
 
 namespace triflock::core::detail {
 
-inline constexpr double kEps = 1e-9;
+inline constexpr Real kHuge = 3e38f;  // no cost yet (float's largest is 3.4e38)
+inline constexpr Real kEps = 1e-4f;  // m (or a cost): float rounding at arena scale is ~1e-6
 
 // limits of the EPBHA maneuvers, in decisions (lattice steps)
 inline constexpr std::int16_t kMaxClimbSteps = 400;
@@ -36,8 +37,8 @@ struct Plane {
   int a;
   int b;
   int n;
-  double wa;
-  double wb;
+  Real wa;
+  Real wb;
 };
 
 inline Plane PlaneOf(Phase phase, const ControllerParams& p) {
@@ -54,29 +55,31 @@ inline bool InPlane(const Plane& plane, Dir d) { return AxisOf(d) != plane.n; }
 // coordinate: Opposite(UpOf(plane))).
 inline Dir UpOf(const Plane& plane) { return DirOf(plane.n, plane.n == 2); }
 
-inline double PlaneCost(const Plane& plane, Vec3 at, Vec3 goal) {
+inline Real PlaneCost(const Plane& plane, Vec3 at, Vec3 goal) {
   return plane.wa * Abs(goal[plane.a] - at[plane.a]) + plane.wb * Abs(goal[plane.b] - at[plane.b]);
 }
 
 struct Perception {
   bool active[kDirCount];
   bool blocked[kDirCount];
-  double reading[kDirCount];
+  Real reading[kDirCount];
 };
 
 // A reading is active when it is a number within range (a NaN is not: a
 // faulty reading degrades to "nothing"; ControllerStep counts it).
-inline bool ActiveReading(const ControllerParams& params, double r) {
+inline bool ActiveReading(const ControllerParams& params, Real r) {
   return r >= 0.0 && r <= params.sensor_range_m;
 }
 
 inline Perception Perceive(const ControllerParams& params, const SensorReadings& sensors) {
   Perception out{};
   for (int d = 0; d < kDirCount; ++d) {
-    const double r = sensors.range_m[d];
+    const Real r = sensors.range_m[d];
     out.active[d] = ActiveReading(params, r);
     out.reading[d] = out.active[d] ? r : kNoReading;
-    out.blocked[d] = out.active[d] && out.reading[d] < params.block_distance_m;
+    // (a reading at the block distance, to kEps, is not blocked: the clearance's own geometry puts
+    // a UAV centred in a gap exactly there, and float rounding must not decide it)
+    out.blocked[d] = out.active[d] && out.reading[d] < params.block_distance_m - kEps;
   }
   return out;
 }
@@ -114,15 +117,15 @@ inline void ResetManeuver(ControllerState* state) {
 // reports whether any move reduces the cost and the best one ignoring sensors.
 inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const Perception& s, Vec3 at,
                        Vec3 goal, Dir* best, bool* any_candidate, Dir* best_any) {
-  const double here = PlaneCost(plane, at, goal);
-  double best_free_cost = here - kEps;
-  double best_any_cost = here - kEps;
+  const Real here = PlaneCost(plane, at, goal);
+  Real best_free_cost = here - kEps;
+  Real best_any_cost = here - kEps;
   bool found = false;
   *any_candidate = false;
   for (int d = 0; d < kDirCount; ++d) {
     const Dir dir = static_cast<Dir>(d);
     if (!InPlane(plane, dir)) continue;
-    const double cost = PlaneCost(plane, at + params.step_m * UnitOf(dir), goal);
+    const Real cost = PlaneCost(plane, at + params.step_m * UnitOf(dir), goal);
     if (cost < best_any_cost - kEps) {
       best_any_cost = cost;
       *best_any = dir;
@@ -143,17 +146,17 @@ inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const
 inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at,
                          Vec3 goal, bool goal_changed, bool is_slot, bool* reached) {
   // phases: XY search until within accuracy in XY, then YZ search
-  const double dx = goal.x - at.x;
-  const double dy = goal.y - at.y;
-  const double dz = goal.z - at.z;
-  const double acc2 = params.accuracy_m * params.accuracy_m;
+  const Real dx = goal.x - at.x;
+  const Real dy = goal.y - at.y;
+  const Real dz = goal.z - at.z;
+  const Real acc2 = params.accuracy_m * params.accuracy_m;
   // a search is done within accuracy once it cannot get closer: the XY search
   // goes on to the lattice x nearest the goal's (the YZ search holds x), the
   // YZ search to the nearest lattice (y, z), unless the way there is blocked.
   // So a follower sits exactly on its slot and errors do not add up a tree.
-  const double half_step = 0.5 * params.step_m;
+  const Real half_step = 0.5 * params.step_m;
   const bool x_settled = Abs(dx) <= half_step + kEps || Blocked(s, DirOf(0, dx > 0.0));
-  auto done_in = [&](Phase ph, double dist2) {
+  auto done_in = [&](Phase ph, Real dist2) {
     if (dist2 > acc2) return false;
     if (ph == Phase::kXY) return x_settled;
     Dir best = Dir::kFront;
@@ -186,7 +189,7 @@ inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state,
   }
 
   // progress bookkeeping for the no-livelock rule
-  const double cost = PlaneCost(PlaneOf(phase, params), at, goal);
+  const Real cost = PlaneCost(PlaneOf(phase, params), at, goal);
   if (goal_changed) {
     state->best_cost = cost;
     state->stall = 0;
@@ -236,7 +239,7 @@ struct ManeuverStep {
 // `cls`: Classify's; `cost`: PlaneCost at `at`; `held`: the held coordinate of
 // the phase, `off_hold`: the UAV is off it (Plan).
 ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                          const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, double cost, double held,
+                          const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Real cost, Real held,
                           bool off_hold);
 
 // No free move lowers the cost toward the goal: start the maneuver of the
@@ -320,21 +323,21 @@ inline void Boost(const ControllerParams& params, ControllerState* state, Vec3 a
 }
 
 // The leader has been silent past the timeout: repair the tree (docs/algorithm.md §6).
-void Repair(const ControllerParams& params, ControllerState* state, double now);
+void Repair(const ControllerParams& params, ControllerState* state, Real now);
 
 // ---------------------------------------------------------------- trail
 // The leader's trail (trail.cpp, docs/algorithm.md §12), in the UAV's ControllerWorkspace.
-inline constexpr double kTrailSpacingM = 0.5;  // a position closer than this to the newest is not recorded
+inline constexpr Real kTrailSpacingM = 0.5;  // a position closer than this to the newest is not recorded
 // a position closer than this to an older one cuts the loop between them; below
 // the 0.4 m two positions on either side of the thinnest wall are apart (0.1 m
 // plus the 0.15 m keep-out each side), so the cut never crosses a wall
-inline constexpr double kTrailLoopM = 0.3;
+inline constexpr Real kTrailLoopM = 0.3;
 inline constexpr std::int16_t kTrailWait = 40;  // decisions to reach the next position before the slot rules take over
-inline constexpr double kTrailReachSpacings = 2.0;  // a trail whose nearest position is farther (in I_d) is lost
+inline constexpr Real kTrailReachSpacings = 2.0;  // a trail whose nearest position is farther (in I_d) is lost
 // decisions a move the in-flight reflex turned back stays blocked (planning memory)
 inline constexpr std::int16_t kReflexMemory = 25;
 // seconds a move turned back stays blocked at the place it was turned back
-inline constexpr double kReflexPlaceS = 60.0;
+inline constexpr Real kReflexPlaceS = 60.0;
 
 Vec3 TrailPoint(const Trail& t, int k);
 void TrailClear(Trail* t);
@@ -350,8 +353,8 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
 inline constexpr std::int32_t kMapStall = 50;        // decisions without progress before the map takes over
 inline constexpr std::int16_t kMapNoBest = 200;      // ... or decisions without flying nearer than ever
 inline constexpr float kMapProgressM = 0.05f;        // m, nearer than ever by at least this
-inline constexpr double kMapCellM = 0.5;              // m, a cell's side (rounded to whole lattice steps)
-inline constexpr double kMapWindowM = 4.0;            // m, margin of a window round the UAV and its goal
+inline constexpr Real kMapCellM = 0.5;              // m, a cell's side (rounded to whole lattice steps)
+inline constexpr Real kMapWindowM = 4.0;            // m, margin of a window round the UAV and its goal
 inline constexpr int kMapBudget = 64;                // cells expanded a decision
 inline constexpr std::int16_t kMapRest = 300;         // decisions to the reactive rules after the map gave up
 inline constexpr std::int16_t kMapRestNever = 32000;  // ... when no grid fits the workspace
@@ -362,10 +365,10 @@ inline constexpr std::int16_t kMapHold = 25;          // decisions to wait for a
 // while more than half a step of it is left); false when none (the trail and
 // the map fly to points this way).
 inline bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
-  double longest = 0.5 * params.step_m + kEps;
+  Real longest = 0.5 * params.step_m + kEps;
   bool found = false;
   for (int axis = 0; axis < 3; ++axis) {
-    const double left = to[axis] - at[axis];
+    const Real left = to[axis] - at[axis];
     const Dir d = DirOf(axis, left > 0.0);
     if (Abs(left) > longest && !Blocked(s, d)) {
       longest = Abs(left);
@@ -412,7 +415,7 @@ inline bool Guides(const ControllerParams& params, const ControllerState& state)
 }
 
 // The dissolve beacon and the heartbeat, once per tick after the decision.
-inline void SendBeacons(const ControllerParams& params, ControllerState* state, double now, ControllerOutput* out) {
+inline void SendBeacons(const ControllerParams& params, ControllerState* state, Real now, ControllerOutput* out) {
   // dissolve beacon: the team leader, and every relay once it holds its final
   // slot (or leaves for its own goal), repeats the dissolve message so
   // followers behind a lost packet still learn it

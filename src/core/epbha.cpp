@@ -29,13 +29,13 @@ int CyclicIndex(const Plane& plane, Dir d) {
 
 Dir Rotate(const Plane& plane, Dir d, int turns) { return Cyclic(plane, CyclicIndex(plane, d) + turns + 4); }
 
-std::int16_t StepsFor(double distance_m, double step_m) {
+std::int16_t StepsFor(Real distance_m, Real step_m) {
   // the ceiling of x in [0, 1000], without libm on the decision path (docs/onboard.md)
-  const double x = distance_m / step_m - 1e-6;
+  const Real x = distance_m / step_m - 1e-6;
   if (!(x > 0.0)) return 0;
   if (x >= 1000.0) return 1000;
   auto n = static_cast<std::int16_t>(x);  // x > 0: truncation is the floor
-  if (static_cast<double>(n) < x) ++n;
+  if (static_cast<Real>(n) < x) ++n;
   return n;
 }
 
@@ -210,7 +210,7 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
   const Dir d = state->heading;
   if (!Blocked(s, d) || AxisOf(d) == plane.n) return false;
   const int axis = AxisOf(d);
-  const double face = SignOf(d) > 0.0 ? params.arena_max[axis] : params.arena_min[axis];
+  const Real face = SignOf(d) > 0.0 ? params.arena_max[axis] : params.arena_min[axis];
   if (Abs(face - at[axis]) > params.block_distance_m + params.step_m) return false;
   LayerSearch& layers = params.workspace->layers;
   const std::int32_t goal = state->dissolved ? -2 : state->waypoint;
@@ -233,9 +233,9 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
   // out of the sensors' range, so that it does not make every obstacle met
   // there one of class hard; what stands on the floor below it the sensors
   // block as usual
-  const double margin = params.sensor_range_m + params.step_m;
+  const Real margin = params.sensor_range_m + params.step_m;
   state->hold_z = lowest ? params.arena_min.z + margin : params.arena_max.z - margin;
-  state->best_cost = 1e300;
+  state->best_cost = kHuge;
   state->stall = 0;
   return true;
 }
@@ -243,7 +243,7 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
 // following: the rules that end it, turn it round or hand over to a climb
 // (docs/algorithm.md §4 "No livelock", §5 "The other way round"), then a step
 ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                            const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, double cost, double held,
+                            const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Real cost, Real held,
                             bool off_hold) {
   Dir best = Dir::kFront;
   Dir best_blocked = Dir::kFront;
@@ -333,9 +333,9 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   // side-step toward the goal's side; a follower turns toward its leader's
   // side first: the leader got through, so its side is known to be open
   const int axis = AxisOf(Rotate(plane, blocked, 1));
-  double lateral = goal[axis] - at[axis];
+  Real lateral = goal[axis] - at[axis];
   if (!LeadsTeam(*state) && state->has_leader_position) {
-    const double to_leader = state->leader_position.ToVec3()[axis] - at[axis];
+    const Real to_leader = state->leader_position.ToVec3()[axis] - at[axis];
     if (Abs(to_leader) >= params.step_m * 0.5) lateral = to_leader;
   }
   Dir first = DirOf(axis, true);
@@ -372,7 +372,7 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
 }
 
 ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                          const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, double cost, double held,
+                          const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Real cost, Real held,
                           bool off_hold) {
   switch (state->maneuver) {
     case Maneuver::kClimb: return {false, ClimbStep(params, state, plane, s, at, goal)};
@@ -433,7 +433,7 @@ Decision StartPlaneFallback(ControllerState* state, Vec3 at) {
   ResetManeuver(state);
   state->phase = Phase::kXZ;
   state->hold_x = at.y;
-  state->best_cost = 1e300;
+  state->best_cost = kHuge;
   state->stall = 0;
   return Hover(Mode::kAvoidHard);
 }

@@ -28,7 +28,7 @@ bool SettleAtSlot(const ControllerParams& params, ControllerState* state, Vec3 a
 // The leader is silent past the timeout: it has failed. Re-attach to its own
 // leader (hole repair); a failed team leader is replaced by its lowest-id
 // follower, which every other follower of it then follows.
-void Repair(const ControllerParams& params, ControllerState* state, double now) {
+void Repair(const ControllerParams& params, ControllerState* state, Real now) {
   const std::int32_t failed = state->leader;
   std::int32_t next = -1;
   const bool root_failed = state->leader_is_root && state->heard;
@@ -70,7 +70,7 @@ void Repair(const ControllerParams& params, ControllerState* state, double now) 
     state->waypoint = state->waypoint < params.waypoint_count ? state->waypoint : 0;
     state->phase = Phase::kXY;
     state->hold_z = state->target.z;
-    state->best_cost = 1e300;
+    state->best_cost = kHuge;
     state->stall = 0;
     return;
   }

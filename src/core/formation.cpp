@@ -4,7 +4,7 @@
 
 namespace triflock::core {
 
-Vec3 SlotOffset(Side side, double spacing_m, double half_angle_rad) {
+Vec3d SlotOffset(Side side, double spacing_m, double half_angle_rad) {
   const double lateral = spacing_m * std::sin(half_angle_rad);
   return {-spacing_m * std::cos(half_angle_rad), side == Side::kLeft ? lateral : -lateral, 0.0};
 }
@@ -70,7 +70,7 @@ FormationCheck CheckFormationTree(std::int32_t count, const FormationLink* links
 }
 
 void SlotPositions(std::int32_t count, const FormationLink* links, double spacing_m,
-                   double half_angle_rad, Vec3* offsets, std::int32_t* scratch) {
+                   double half_angle_rad, Vec3d* offsets, std::int32_t* scratch) {
   if (count <= 0) return;
   // scratch[i] = 1 once offsets[i] is known; unresolved ancestors are resolved
   // top-down by walking up, then back down the same chain one hop at a time.

@@ -46,13 +46,13 @@ void SetNibble(PlanMap& m, std::uint32_t k, std::uint8_t v) {
 std::uint8_t Label(const PlanMap& m, std::uint32_t k) { return Nibble(m, k) & 3u; }
 bool Marked(const PlanMap& m, std::uint32_t k) { return (Nibble(m, k) & kMarked) != 0; }
 
-double CellM(const PlanMap& m) { return static_cast<double>(m.cell_m); }
+Real CellM(const PlanMap& m) { return static_cast<Real>(m.cell_m); }
 
 // The cell holding p (-1: outside the grid); `clamp`: the nearest cell instead.
 std::int32_t CellOf(const PlanMap& m, Vec3 p, bool clamp) {
   std::int32_t index[3];
   for (int a = 0; a < 3; ++a) {
-    const double u = (p[a] - static_cast<double>(m.origin[a])) / CellM(m);
+    const Real u = (p[a] - static_cast<Real>(m.origin[a])) / CellM(m);
     std::int32_t i = static_cast<std::int32_t>(u + (u >= 0.0 ? 0.5 : -0.5));
     if (i < 0 || i >= m.n[a]) {
       if (!clamp) return -1;
@@ -67,8 +67,8 @@ Vec3 CentreOf(const PlanMap& m, std::uint32_t k) {
   const std::uint32_t x = k % m.n[0];
   const std::uint32_t y = (k / m.n[0]) % m.n[1];
   const std::uint32_t z = k / (std::uint32_t{m.n[0]} * m.n[1]);
-  return {static_cast<double>(m.origin[0]) + x * CellM(m), static_cast<double>(m.origin[1]) + y * CellM(m),
-          static_cast<double>(m.origin[2]) + z * CellM(m)};
+  return {m.origin[0] + static_cast<Real>(x) * CellM(m), m.origin[1] + static_cast<Real>(y) * CellM(m),
+          m.origin[2] + static_cast<Real>(z) * CellM(m)};
 }
 
 // The neighbour of cell k in direction d (-1: off the grid).
@@ -92,17 +92,17 @@ std::int32_t Neighbour(const PlanMap& m, std::uint32_t k, Dir d) {
 // Lays the grid over [lo, hi] with cells of `k` lattice steps, its centres
 // on the UAV's lattice (so it can stand on them); false when it does not fit.
 bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec3 hi, int k) {
-  const double c = k * params.step_m;
+  const Real c = static_cast<Real>(k) * params.step_m;
   std::uint32_t count = 1;
   for (int a = 0; a < 3; ++a) {
     if (hi[a] < lo[a]) return false;
-    const double below = at[a] - lo[a];
+    const Real below = at[a] - lo[a];
     // whole cells from the UAV's coordinate down to lo (negative: it is below lo)
-    double f = below / c;
-    f = f >= 0.0 ? static_cast<double>(static_cast<std::int64_t>(f + kEps))
-                 : -static_cast<double>(static_cast<std::int64_t>(-f + 1.0 - kEps));
-    const double origin = at[a] - f * c;
-    const double span = (hi[a] - origin) / c;
+    Real f = below / c;
+    f = f >= 0.0 ? static_cast<Real>(static_cast<std::int64_t>(f + kEps))
+                 : -static_cast<Real>(static_cast<std::int64_t>(-f + 1.0 - kEps));
+    const Real origin = at[a] - f * c;
+    const Real span = (hi[a] - origin) / c;
     if (span < 0.0 || span > 65534.0) return false;
     const auto n = static_cast<std::uint32_t>(span + kEps) + 1u;
     m.origin[a] = static_cast<float>(origin);
@@ -150,7 +150,7 @@ void ClearBits(PlanMap& m, std::uint32_t k, std::uint8_t bits) {
 // large), else a window round the UAV and its goal in the same cells; false
 // when neither fits. Cell centres keep clearance + step from the arena's faces.
 bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
-  const double face = params.clearance_m + params.step_m;
+  const Real face = params.clearance_m + params.step_m;
   const Vec3 lo = params.arena_min + Vec3{face, face, face};
   const Vec3 hi = params.arena_max - Vec3{face, face, face};
   int k = static_cast<int>(kMapCellM / params.step_m + 0.5);
@@ -377,7 +377,7 @@ void Disengage(ControllerState* state, PlanMapLink& link, std::int16_t rest) {
   m.next = -1;
   link.rest = rest;
   state->stall = 0;
-  state->best_cost = 1e300;
+  state->best_cost = kHuge;
   state->hold_z = state->target.z;  // the phases hold where the map left it
   state->hold_x = state->target.x;
   ResetManeuver(state);
@@ -449,7 +449,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
   MarkReadings(params, m, s, at, own, goal_cell);
   // two cells nearer the goal than the reactive rules ever came, or in the
   // goal's cell: they fly on (a fine lattice passes gaps a cell closes)
-  if (own == goal_cell || static_cast<double>(left_m) < static_cast<double>(link.best_m) - 2.0 * CellM(m)) {
+  if (own == goal_cell || static_cast<Real>(left_m) < static_cast<Real>(link.best_m) - 2.0 * CellM(m)) {
     Disengage(state, link, 0);
     return false;
   }

@@ -9,11 +9,11 @@ namespace triflock::core::detail {
 Decision Plan(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
               Vec3 at, Vec3 goal, bool is_slot) {
   const Mode cls = Classify(plane, s);
-  const double cost = PlaneCost(plane, at, goal);
+  const Real cost = PlaneCost(plane, at, goal);
 
   // keep-out reflex: something unseen came too close, step away from it first
   for (int d = 0; d < kDirCount; ++d) {
-    if (s.active[d] && s.reading[d] < params.keep_out_m) {
+    if (s.active[d] && s.reading[d] < params.keep_out_m - kEps) {
       const Dir away = Opposite(static_cast<Dir>(d));
       if (!Blocked(s, away)) return Move(away, AvoidClass(cls));
     }
@@ -21,7 +21,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
 
   // the held coordinate of the phase (altitude in XY, x in YZ), with the
   // passage layer of this UAV while it is inside a narrow passage
-  const double held = plane.n == 2 ? state->hold_z + (state->layered ? params.layer_offset_m : 0.0) : state->hold_x;
+  const Real held = plane.n == 2 ? state->hold_z + (state->layered ? params.layer_offset_m : 0.0) : state->hold_x;
   const bool off_hold = Abs(at[plane.n] - held) >= params.step_m * 0.5;
 
   if (MaySettle(*state, is_slot) && SettleAtSlot(params, state, at, goal)) return Hover(Mode::kDone);

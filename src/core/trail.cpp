@@ -7,8 +7,8 @@ namespace triflock::core::detail {
 
 namespace {
 
-std::int32_t RoundToUnits(double metres) {
-  const double u = metres / kTrailUnitM;
+std::int32_t RoundToUnits(Real metres) {
+  const Real u = metres / kTrailUnitM;
   return static_cast<std::int32_t>(u + (u >= 0.0 ? 0.5 : -0.5));
 }
 
@@ -16,9 +16,9 @@ int Slot(const Trail& t, int k) {  // ring slot of the k-th position held (0 = o
   return (t.head + kTrailPoints - t.count + k) % kTrailPoints;
 }
 
-double Manhattan(Vec3 a, Vec3 b) { return Abs(a.x - b.x) + Abs(a.y - b.y) + Abs(a.z - b.z); }
+Real Manhattan(Vec3 a, Vec3 b) { return Abs(a.x - b.x) + Abs(a.y - b.y) + Abs(a.z - b.z); }
 
-double Distance2(Vec3 a, Vec3 b) {
+Real Distance2(Vec3 a, Vec3 b) {
   const Vec3 d = a - b;
   return Dot(d, d);
 }
@@ -29,7 +29,7 @@ double Distance2(Vec3 a, Vec3 b) {
 // nearer an obstacle than this UAV's clearance lets it).
 bool OnPoint(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 p) {
   for (int axis = 0; axis < 3; ++axis) {
-    const double left = p[axis] - at[axis];
+    const Real left = p[axis] - at[axis];
     if (Abs(left) <= 0.5 * params.step_m + kEps) continue;
     if (Abs(left) < params.step_m + kEps && Blocked(s, DirOf(axis, left > 0.0))) continue;
     return false;
@@ -40,7 +40,7 @@ bool OnPoint(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 
 // The position to retrace from: the nearest one whose main direction from
 // here the sensors do not see blocked (the nearest of all when every one is).
 std::int16_t Engage(const Trail& t, const Perception& s, Vec3 at) {
-  double best = 1e300;
+  Real best = kHuge;
   std::int16_t pick = 0;
   for (int k = 0; k + 1 < t.count; ++k) {
     const Vec3 p = TrailPoint(t, k);
@@ -49,7 +49,7 @@ std::int16_t Engage(const Trail& t, const Perception& s, Vec3 at) {
     for (int a = 1; a < 3; ++a) {
       if (Abs(d[a]) > Abs(d[axis])) axis = a;
     }
-    const double score = Dot(d, d) + (Blocked(s, DirOf(axis, d[axis] > 0.0)) ? 1e6 : 0.0);
+    const Real score = Dot(d, d) + (Blocked(s, DirOf(axis, d[axis] > 0.0)) ? 1e6 : 0.0);
     if (score < best) {
       best = score;
       pick = static_cast<std::int16_t>(k);
@@ -66,7 +66,7 @@ void Leave(ControllerState* state, Trail* t, Vec3 at) {
   // the memoryless rules go on from where the trail left this UAV
   state->hold_z = at.z;
   state->hold_x = at.x;
-  state->best_cost = 1e300;
+  state->best_cost = kHuge;
   state->stall = 0;
   ResetManeuver(state);
 }
@@ -98,7 +98,7 @@ void TrailRecord(Trail* t, Vec3 p) {
   }
   std::int32_t q[3];
   for (int axis = 0; axis < 3; ++axis) {
-    q[axis] = RoundToUnits(p[axis] - static_cast<double>(t->anchor[axis]));
+    q[axis] = RoundToUnits(p[axis] - static_cast<Real>(t->anchor[axis]));
     if (q[axis] > 32767 || q[axis] < -32767) {  // beyond the anchor's reach: start over from here
       TrailClear(t);
       TrailRecord(t, p);
@@ -155,7 +155,7 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
   }
   // back beside the leader's last place, or past what blocked it, with the way
   // to the slot free: the slot rules again
-  const double gained = t->engaged_m - Manhattan(at, slot);
+  const Real gained = t->engaged_m - Manhattan(at, slot);
   if (free_to_slot && (near_leader || gained > params.spacing_m)) {
     Leave(state, t, at);
     return false;

@@ -131,8 +131,8 @@ BenchWorldDef MakeBenchWorld(const BenchOptions& o) {
     const PillarLookup pillars(def.obstacles, def.arena, std::max(kPitch, w.pillar_size_m));
 
     // groups: a triangle per lattice cell, row by row, where it starts clear of the pillars
-    const double lateral = def.swarm.spacing * std::sin(def.swarm.half_angle_deg * core::kPi / 180.0);
-    const double behind = def.swarm.spacing * std::cos(def.swarm.half_angle_deg * core::kPi / 180.0);
+    const double lateral = def.swarm.spacing * std::sin(def.swarm.half_angle_deg * core::kPiD / 180.0);
+    const double behind = def.swarm.spacing * std::cos(def.swarm.half_angle_deg * core::kPiD / 180.0);
     w.groups.clear();
     w.groups.reserve(static_cast<std::size_t>(group_count));
     for (std::int64_t cell = 0; cell < side_cells * side_cells && static_cast<std::int64_t>(w.groups.size()) < group_count;

@@ -62,8 +62,8 @@ std::string Join(const Path& path) {
   return text;
 }
 
-std::string Show(core::Vec3 p) { return fmt::format("({}, {}, {})", p.x, p.y, p.z); }
-std::string ShowList(core::Vec3 p) { return fmt::format("[{}, {}, {}]", p.x, p.y, p.z); }
+std::string Show(core::Vec3d p) { return fmt::format("({}, {}, {})", p.x, p.y, p.z); }
+std::string ShowList(core::Vec3d p) { return fmt::format("[{}, {}, {}]", p.x, p.y, p.z); }
 
 std::string Kind(const YAML::Node& node) {
   switch (node.Type()) {

@@ -27,8 +27,8 @@ std::size_t IndexOf(const std::string& component);
 std::string Join(const Path& path);
 
 // A point in messages: "(x, y, z)", or as a scenario writes it: "[x, y, z]".
-std::string Show(core::Vec3 p);
-std::string ShowList(core::Vec3 p);
+std::string Show(core::Vec3d p);
+std::string ShowList(core::Vec3d p);
 // What a node is, for "expected ..., got ..." messages.
 std::string Kind(const YAML::Node& node);
 

@@ -22,7 +22,7 @@ namespace triflock::scenario::detail {
 
 namespace {
 
-using core::Vec3;
+using Vec3 = core::Vec3d;  // the world in double; the core in float (core::Vec3d)
 using fields::Fields;
 using fields::kHas;
 

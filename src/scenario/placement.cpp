@@ -21,7 +21,7 @@ namespace triflock::scenario::detail {
 
 namespace {
 
-using core::Vec3;
+using Vec3 = core::Vec3d;  // the world in double; the core in float (core::Vec3d)
 
 // A uniform grid over the XY footprint of a point set, so that checking N
 // points against M boxes costs about N + M, not N * M.
@@ -214,7 +214,7 @@ void CheckLatticeFits(const Document& doc, const sim::WorldDef& world) {
   while (rows * (rows + 1) / 2 > last) --rows;
   while ((rows + 1) * (rows + 2) / 2 <= last) ++rows;
   const std::int64_t in_last_row = last - rows * (rows + 1) / 2;  // k of the last UAV
-  const double theta = world.swarm.half_angle_deg * core::kPi / 180.0;
+  const double theta = world.swarm.half_angle_deg * core::kPiD / 180.0;
   const double back = static_cast<double>(rows) * std::cos(theta) * world.swarm.spacing;
   const double side = std::sin(theta) * world.swarm.spacing;
   const double left = static_cast<double>(rows) * side;

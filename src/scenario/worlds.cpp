@@ -361,7 +361,7 @@ Draft DrawWorld(const std::string& name, int n, WorldKind kind, std::uint64_t dr
                 int index, int draw) {
   Rng rng(draw_seed);
   const int rows = LatticeRows(n);
-  const double half_angle = kHalfAngle * core::kPi / 180.0;
+  const double half_angle = kHalfAngle * core::kPiD / 180.0;
   const double depth = (rows - 1) * kSpacing * std::cos(half_angle);
   const double half_width = (rows - 1) * kSpacing * std::sin(half_angle);
 

@@ -40,7 +40,7 @@ std::int32_t Beacons::Heard(const SwarmState& state, const UavGrid& grid, std::i
   return count;
 }
 
-void Beacons::Send(std::int64_t step, std::size_t i, core::Vec3 position, core::Vec3 target, int thread) {
+void Beacons::Send(std::int64_t step, std::size_t i, core::Vec3d position, core::Vec3d target, int thread) {
   if (!enabled()) return;
   const std::int64_t period = world_.beacon_period_steps;
   if ((step + static_cast<std::int64_t>(i)) % period != 0) return;

@@ -32,7 +32,7 @@ class Beacons {
   std::int32_t Heard(const SwarmState& state, const UavGrid& grid, std::int64_t step, std::size_t i,
                      core::Beacon* out, int thread);
   // UAV i's beacon, when it is due at `step`
-  void Send(std::int64_t step, std::size_t i, core::Vec3 position, core::Vec3 target, int thread);
+  void Send(std::int64_t step, std::size_t i, core::Vec3d position, core::Vec3d target, int thread);
   // after the step: this step's beacons are heard from the next one on
   void Publish(ThreadPool& pool);
 

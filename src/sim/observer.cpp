@@ -175,7 +175,7 @@ void Observer::ObserveBlock(const SwarmState& state, SensingHints& hints, std::s
     if (state.following[i]) {
       const auto l = static_cast<std::size_t>(leader);
       const std::uint8_t side = state.slot_side[i];
-      const Vec3 offset = side < kSlotFromPlan ? world_.slot_offset_of_side[side]
+      const Vec3 offset = side < kSlotFromPlan ? core::ToWorld(world_.slot_offset_of_side[side])
                                                : world_.SlotOffset(static_cast<std::int32_t>(i), leader);
       const Vec3 slot = Vec3{x[l], y[l], z[l]} + offset;
       const Vec3 e = p - slot;

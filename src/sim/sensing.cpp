@@ -88,7 +88,7 @@ void Sensing::Sense(const SwarmState& state, const UavGrid& grid, const SensingH
         if (faults.sensor_noise > 0.0) {
           const double u1 = UniformFromIds(world_.def.seed, 0x401eu, static_cast<std::uint64_t>(step), key);
           const double u2 = UniformFromIds(world_.def.seed, 0x401fu, static_cast<std::uint64_t>(step), key);
-          const double gauss = std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * core::kPi * u2);
+          const double gauss = std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * core::kPiD * u2);
           best[d] = std::max(0.0, best[d] + faults.sensor_noise * gauss);
         }
       }
@@ -97,7 +97,7 @@ void Sensing::Sense(const SwarmState& state, const UavGrid& grid, const SensingH
     core::SensorReadings& out = inputs[i - begin].sensors;
     for (int d = 0; d < kDirCount; ++d) {
       const bool active = best[d] <= range;
-      out.range_m[d] = active ? best[d] : core::kNoReading;
+      out.range_m[d] = active ? static_cast<core::Real>(best[d]) : core::kNoReading;
       if (active) bits = static_cast<std::uint8_t>(bits | (1u << d));
     }
     bits_[i] = bits;

@@ -211,8 +211,8 @@ void Simulation::SenseThinkIntegrate() {
       const auto t1 = Clock::now();
       for (std::size_t i = b; i < e; ++i) {
         core::ControllerInput& input = in[i - b];
-        input.time_s = t;
-        input.position = {st.x[i], st.y[i], st.z[i]};
+        input.time_s = static_cast<core::Real>(t);
+        input.position = core::ToCore(core::Vec3d{st.x[i], st.y[i], st.z[i]});
         s.radio.Deliver(due, i, input, radio);
         if (s.beacons.enabled()) {
           core::Beacon* heard = blk.heard.data() + (i - b) * core::kMaxBeacons;
@@ -226,8 +226,8 @@ void Simulation::SenseThinkIntegrate() {
         if (st.failed[i]) {
           // a failed UAV: no control, no radio; it comes straight down
           o = core::ControllerOutput{};
-          o.target = {st.x[i], st.y[i], st.landing_z[i]};
-          o.speed_mps = world_.def.uav.speed;
+          o.target = core::ToCore(core::Vec3d{st.x[i], st.y[i], st.landing_z[i]});
+          o.speed_mps = static_cast<core::Real>(world_.def.uav.speed);
           o.mode = Mode::kFailed;
           o.dissolved = true;
         }
@@ -242,7 +242,7 @@ void Simulation::SenseThinkIntegrate() {
           st.slot_side[i] = link.leader == o.leader ? static_cast<std::uint8_t>(link.side) : kSlotFromPlan;
         }
         s.radio.Post(i, o, radio);
-        if (!st.failed[i]) s.beacons.Send(step_, i, {st.x[i], st.y[i], st.z[i]}, o.target, thread);
+        if (!st.failed[i]) s.beacons.Send(step_, i, {st.x[i], st.y[i], st.z[i]}, core::ToWorld(o.target), thread);
       }
       // integrate into the next positions (this step's stay visible to the radio)
       const auto t2 = Clock::now();
@@ -254,7 +254,9 @@ void Simulation::SenseThinkIntegrate() {
         const double dist = std::sqrt(ex * ex + ey * ey + ez * ez);
         const double reach = o.speed_mps * dt;
         double moved;
-        if (dist <= reach + 1e-9) {
+        // (within a micrometre of a step: targets are the controllers' floats, a step from one to the next
+        // is not a whole number of reaches in double)
+        if (dist <= reach + 1e-6) {
           st.next_x[i] = o.target.x;
           st.next_y[i] = o.target.y;
           st.next_z[i] = o.target.z;

@@ -7,7 +7,7 @@ void EpbhaSwarm::Init(const World& world) {
   core::ControllerParams params;
   for (std::int32_t i = 0; i < world.count; ++i) {
     world.FillParams(i, &params);
-    core::ControllerInit(params, world.Start(i), &states_[static_cast<std::size_t>(i)]);
+    core::ControllerInit(params, core::ToCore(world.Start(i)), &states_[static_cast<std::size_t>(i)]);
   }
   workspaces_.clear();
   maps_.clear();

@@ -49,6 +49,10 @@ core::ScenarioValues RulesValues(const WorldDef& def) {
 
 // Everything that follows from the plan, starts and teams already in `w`.
 void FinishWorld(World& w) {
+  // every start where its controller, in float, holds it
+  for (Vec3& st : w.starts) st = RoundedToFloat(st);
+  w.core_waypoints.resize(w.waypoints.size());
+  for (std::size_t k = 0; k < w.waypoints.size(); ++k) w.core_waypoints[k] = core::ToCore(w.waypoints[k]);
   const WorldDef& def = w.def;
   const auto plan = w.plan_links.size();
 
@@ -60,7 +64,7 @@ void FinishWorld(World& w) {
     if (leader >= 0) w.plan_first_follower[static_cast<std::size_t>(leader)] = static_cast<std::int32_t>(k);
   }
 
-  const double half = def.sensors.fov_deg * 0.5 * core::kPi / 180.0;
+  const double half = def.sensors.fov_deg * 0.5 * core::kPiD / 180.0;
   w.tan_half = std::tan(half);
   w.sin_half = std::sin(half);
   w.cos_half = std::cos(half);
@@ -77,16 +81,18 @@ void FinishWorld(World& w) {
   p = core::DeriveControllerParams(rules);
   // the formation plan, for repairs (moving World keeps the vectors' buffers)
   p.links = w.plan_links.data();
-  p.team_slots = w.plan_slots.data();
-  p.arena_min = def.arena.min;
-  p.arena_max = def.arena.max;
+  w.core_plan_slots.resize(w.plan_slots.size());
+  for (std::size_t k = 0; k < w.plan_slots.size(); ++k) w.core_plan_slots[k] = core::ToCore(w.plan_slots[k]);
+  p.team_slots = w.core_plan_slots.data();
+  p.arena_min = core::ToCore(def.arena.min);
+  p.arena_max = core::ToCore(def.arena.max);
   // beacons: the period, and the separation they keep (two radii, plus a step
   // for each UAV: the neighbour's beacon is up to a period old)
   w.beacon_period_steps = def.comms.beacon_hz <= 0.0 ? 0 : StepsPerPeriod(def.comms.beacon_hz, def.sim.dt);
-  p.separation_m = w.beacon_period_steps > 0 ? 2.0 * def.uav.radius + 2.0 * def.planner.step : 0.0;
-  const double half_angle = def.swarm.half_angle_deg * core::kPi / 180.0;
-  w.slot_offset_of_side[0] = core::SlotOffset(core::Side::kLeft, def.swarm.spacing, half_angle);
-  w.slot_offset_of_side[1] = core::SlotOffset(core::Side::kRight, def.swarm.spacing, half_angle);
+  p.separation_m = static_cast<core::Real>(w.beacon_period_steps > 0 ? 2.0 * def.uav.radius + 2.0 * def.planner.step : 0.0);
+  const double half_angle = def.swarm.half_angle_deg * core::kPiD / 180.0;
+  w.slot_offset_of_side[0] = core::ToCore(core::SlotOffset(core::Side::kLeft, def.swarm.spacing, half_angle));
+  w.slot_offset_of_side[1] = core::ToCore(core::SlotOffset(core::Side::kRight, def.swarm.spacing, half_angle));
 
   // altitude layers for narrow passages (core::LayerHeight, core::PlanLayer)
   w.layer_m = core::LayerHeight(rules);
@@ -117,28 +123,28 @@ void World::PatchParams(std::int32_t i, core::ControllerParams* params) const {
     const auto team = static_cast<std::size_t>(team_of[k]);
     p.team_first = team_leader[team];
     p.count = TeamSize(static_cast<std::int32_t>(team));
-    p.waypoints = waypoints.data() + team_waypoint_start[team];  // moving World keeps the vector's buffer
+    p.waypoints = core_waypoints.data() + team_waypoint_start[team];  // moving World keeps the vector's buffer
     p.waypoint_count = team_waypoint_start[team + 1] - team_waypoint_start[team];
     entry = i - p.team_first;
     // the team leader waits for its followers (none of a group world's does)
-    p.depart_time_s = entry == 0 && !team_depart_s.empty() ? team_depart_s[team] : 0.0;
+    p.depart_time_s = entry == 0 && !team_depart_s.empty() ? static_cast<core::Real>(team_depart_s[team]) : 0.0f;
   } else {
-    p.depart_time_s = 0.0;  // a follower in the plan (only entry 0 leads)
+    p.depart_time_s = 0.0f;  // a follower in the plan (only entry 0 leads)
   }
   const auto e = static_cast<std::size_t>(entry);
   core::FormationLink link = plan_links[e];
   if (link.leader >= 0) link.leader += p.team_first;
   p.id = i;
   p.leader = link.leader;
-  p.slot_offset = link.leader < 0 ? Vec3{} : slot_offset_of_side[static_cast<int>(link.side)];
-  p.layer_offset_m = static_cast<double>(plan_layer[e]) * layer_m;
+  p.slot_offset = link.leader < 0 ? core::Vec3{} : slot_offset_of_side[static_cast<int>(link.side)];
+  p.layer_offset_m = static_cast<core::Real>(static_cast<double>(plan_layer[e]) * layer_m);
   p.relays = plan_first_follower[e] >= 0 && plan_first_follower[e] < p.count;
   if (has_individual.empty()) return;  // no UAV has its own goal: *params holds base_params' (none)
   if (has_individual[k]) {
     const auto it = std::lower_bound(individual.begin(), individual.end(), i,
                                      [](const IndividualGoal& g, std::int32_t id) { return g.uav < id; });
     p.has_individual_goal = true;
-    p.individual_goal = it->goal;
+    p.individual_goal = core::ToCore(it->goal);
   } else {
     p.has_individual_goal = base_params.has_individual_goal;
     p.individual_goal = base_params.individual_goal;
@@ -161,7 +167,7 @@ std::vector<Vec3> FormationSlots(const SwarmDef& swarm, const std::vector<core::
   std::vector<Vec3> slots(links.size());
   std::vector<std::int32_t> scratch(links.size());
   core::SlotPositions(static_cast<std::int32_t>(links.size()), links.data(), swarm.spacing,
-                      swarm.half_angle_deg * core::kPi / 180.0, slots.data(), scratch.data());
+                      swarm.half_angle_deg * core::kPiD / 180.0, slots.data(), scratch.data());
   return slots;
 }
 
@@ -232,7 +238,7 @@ World BuildGroupWorld(const WorldDef& base, std::span<const GroupDef> groups) {
   core::LatticeFormation(largest, group_links.data());
   std::vector<Vec3> group_slots(largest_n);
   std::vector<std::int32_t> scratch(largest_n);
-  core::SlotPositions(largest, group_links.data(), base.swarm.spacing, base.swarm.half_angle_deg * core::kPi / 180.0,
+  core::SlotPositions(largest, group_links.data(), base.swarm.spacing, base.swarm.half_angle_deg * core::kPiD / 180.0,
                       group_slots.data(), scratch.data());
 
   // every team flies a prefix of the largest one's plan

@@ -13,7 +13,7 @@
 namespace triflock::core::testing {
 
 // Readings with the given directions active at `distance_m` (others nothing).
-inline SensorReadings Readings(std::initializer_list<Dir> active, double distance_m = 0.3) {
+inline SensorReadings Readings(std::initializer_list<Dir> active, Real distance_m = 0.3) {
   SensorReadings s;
   for (Dir d : active) s.range_m[static_cast<int>(d)] = distance_m;
   return s;
@@ -58,7 +58,7 @@ class Uav {
   Uav& operator=(const Uav&) = delete;
 
   // One tick at the current target (a decision), at time `t`.
-  ControllerOutput Tick(const SensorReadings& sensors = {}, std::vector<Message> inbox = {}, double t = 0.0) {
+  ControllerOutput Tick(const SensorReadings& sensors = {}, std::vector<Message> inbox = {}, Real t = 0.0) {
     ControllerInput in;
     in.time_s = t;
     in.position = state_.target;

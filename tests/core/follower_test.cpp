@@ -16,7 +16,7 @@ using testing::PositionMessage;
 using testing::Readings;
 using testing::Uav;
 
-const Vec3 kLeftSlot = SlotOffset(Side::kLeft, 1.0, kPi / 6);
+const Vec3 kLeftSlot = ToCore(SlotOffset(Side::kLeft, 1.0, kPiD / 6));
 
 // A follower of UAV 0 standing on its slot behind a leader at (0, 0, 1).
 Uav FollowerAtSlot(ControllerParams p = {}) {
@@ -78,7 +78,7 @@ TEST(Follower, SlotMovedBeyondToleranceBoosts) {
   const ControllerOutput wait = f.Tick();
   EXPECT_EQ(wait.mode, Mode::kWait);
   const Vec3 e = (Vec3{1, 0, 1} + kLeftSlot) - f.state().target;
-  EXPECT_LE(std::sqrt(Dot(e, e)), f.params().accuracy_m + 1e-9);
+  EXPECT_LE(std::sqrt(Dot(e, e)), f.params().accuracy_m + 1e-5);
 }
 
 TEST(Follower, SlotMovedWithinToleranceFliesAtNormalSpeed) {
@@ -97,7 +97,7 @@ TEST(Follower, BoostFactorScalesTheSpeed) {
   const ControllerOutput out = f.Tick({}, {PositionMessage(0, 1, {0, 2, 1})});
   EXPECT_EQ(f.LastMove(out), Dir::kLeft);
   EXPECT_EQ(out.mode, Mode::kBoost);
-  EXPECT_DOUBLE_EQ(out.speed_mps, 0.8 * 1.5);
+  EXPECT_FLOAT_EQ(out.speed_mps, 0.8f * 1.5f);
 }
 
 TEST(Follower, AvoidsObstaclesOnTheWayToItsSlot) {
@@ -148,8 +148,8 @@ TEST(FollowerLayers, NarrowPassageTakesTheLayerAndReturnsAfter) {
     const LayerRun run = FlyPassage(layer, 20, 40);
     EXPECT_TRUE(run.in_narrow);
     EXPECT_TRUE(run.saw_layered) << "layer " << layer;
-    EXPECT_NEAR(run.max_dz, layer, 1e-9) << "layer " << layer;
-    EXPECT_NEAR(run.final_dz, 0.0, 1e-9) << "did not come back from layer " << layer;
+    EXPECT_NEAR(run.max_dz, layer, 1e-5) << "layer " << layer;
+    EXPECT_NEAR(run.final_dz, 0.0, 1e-5) << "did not come back from layer " << layer;
   }
 }
 

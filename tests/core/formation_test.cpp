@@ -9,44 +9,44 @@
 namespace triflock::core {
 namespace {
 
-double Distance(Vec3 a, Vec3 b) {
-  const Vec3 d = a - b;
+double Distance(Vec3d a, Vec3d b) {
+  const Vec3d d = a - b;
   return std::sqrt(Dot(d, d));
 }
 
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = kPiD / 180.0;
 
 TEST(Triangle, ThirtyDegreesGivesAnEquilateralTriangle) {
   for (double spacing : {0.6, 1.0, 1.5, 2.25, 10.0}) {
-    const Vec3 leader{0, 0, 0};
-    const Vec3 left = SlotOffset(Side::kLeft, spacing, 30 * kDeg);
-    const Vec3 right = SlotOffset(Side::kRight, spacing, 30 * kDeg);
-    EXPECT_NEAR(Distance(leader, left), spacing, 1e-12) << "leader-left, spacing " << spacing;
-    EXPECT_NEAR(Distance(leader, right), spacing, 1e-12) << "leader-right, spacing " << spacing;
-    EXPECT_NEAR(Distance(left, right), spacing, 1e-12) << "left-right, spacing " << spacing;
+    const Vec3d leader{0, 0, 0};
+    const Vec3d left = SlotOffset(Side::kLeft, spacing, 30 * kDeg);
+    const Vec3d right = SlotOffset(Side::kRight, spacing, 30 * kDeg);
+    EXPECT_NEAR(Distance(leader, left), spacing, 1e-5) << "leader-left, spacing " << spacing;
+    EXPECT_NEAR(Distance(leader, right), spacing, 1e-5) << "leader-right, spacing " << spacing;
+    EXPECT_NEAR(Distance(left, right), spacing, 1e-5) << "left-right, spacing " << spacing;
   }
 }
 
 TEST(Triangle, FollowersAreBehindTheLeaderLeftAndRight) {
   for (double theta_deg : {20.0, 30.0, 45.0, 60.0}) {
     const double theta = theta_deg * kDeg;
-    const Vec3 left = SlotOffset(Side::kLeft, 1.2, theta);
-    const Vec3 right = SlotOffset(Side::kRight, 1.2, theta);
+    const Vec3d left = SlotOffset(Side::kLeft, 1.2, theta);
+    const Vec3d right = SlotOffset(Side::kRight, 1.2, theta);
     // F = L + I_d (-cos theta, +-sin theta, 0)
-    EXPECT_NEAR(left.x, -1.2 * std::cos(theta), 1e-12);
-    EXPECT_NEAR(left.y, 1.2 * std::sin(theta), 1e-12);
-    EXPECT_NEAR(right.x, -1.2 * std::cos(theta), 1e-12);
-    EXPECT_NEAR(right.y, -1.2 * std::sin(theta), 1e-12);
+    EXPECT_NEAR(left.x, -1.2 * std::cos(theta), 1e-5);
+    EXPECT_NEAR(left.y, 1.2 * std::sin(theta), 1e-5);
+    EXPECT_NEAR(right.x, -1.2 * std::cos(theta), 1e-5);
+    EXPECT_NEAR(right.y, -1.2 * std::sin(theta), 1e-5);
     EXPECT_EQ(left.z, 0.0);
     EXPECT_EQ(right.z, 0.0);
     // the half interior angle at the leader is theta
-    EXPECT_NEAR(std::atan2(left.y, -left.x), theta, 1e-12);
+    EXPECT_NEAR(std::atan2(left.y, -left.x), theta, 1e-5);
   }
 }
 
 struct Layout {
   std::vector<FormationLink> links;
-  std::vector<Vec3> slots;
+  std::vector<Vec3d> slots;
 };
 
 Layout Lattice(std::int32_t count, double spacing, double theta = 30 * kDeg) {
@@ -67,7 +67,7 @@ TEST(LatticeTree, EveryCountUpTo64IsAValidTree) {
       std::vector<std::int32_t> scratch(static_cast<std::size_t>(n));
       EXPECT_TRUE(IsFormationTree(n, l.links.data(), scratch.data()));
       EXPECT_EQ(l.links[0].leader, -1);
-      EXPECT_EQ(l.slots[0], (Vec3{0, 0, 0}));
+      EXPECT_EQ(l.slots[0], (Vec3d{0, 0, 0}));
 
       std::vector<int> left(static_cast<std::size_t>(n), 0);
       std::vector<int> right(static_cast<std::size_t>(n), 0);
@@ -79,10 +79,10 @@ TEST(LatticeTree, EveryCountUpTo64IsAValidTree) {
         // the leader is adjacent, in the row ahead
         EXPECT_EQ(LatticeRow(link.leader), LatticeRow(i) - 1) << "UAV " << i;
         (link.side == Side::kLeft ? left : right)[static_cast<std::size_t>(link.leader)]++;
-        const Vec3 expected = l.slots[static_cast<std::size_t>(link.leader)] + SlotOffset(link.side, spacing, 30 * kDeg);
-        EXPECT_NEAR(Distance(l.slots[static_cast<std::size_t>(i)], expected), 0.0, 1e-9) << "UAV " << i;
+        const Vec3d expected = l.slots[static_cast<std::size_t>(link.leader)] + SlotOffset(link.side, spacing, 30 * kDeg);
+        EXPECT_NEAR(Distance(l.slots[static_cast<std::size_t>(i)], expected), 0.0, 1e-5) << "UAV " << i;
         EXPECT_NEAR(Distance(l.slots[static_cast<std::size_t>(i)], l.slots[static_cast<std::size_t>(link.leader)]),
-                    spacing, 1e-9)
+                    spacing, 1e-5)
             << "UAV " << i << " is not at the spacing from its leader";
         // followers are behind their leader
         EXPECT_LT(l.slots[static_cast<std::size_t>(i)].x, l.slots[static_cast<std::size_t>(link.leader)].x);
@@ -94,7 +94,7 @@ TEST(LatticeTree, EveryCountUpTo64IsAValidTree) {
       for (std::int32_t i = 0; i < n; ++i) {
         for (std::int32_t j = i + 1; j < n; ++j) {
           EXPECT_GE(Distance(l.slots[static_cast<std::size_t>(i)], l.slots[static_cast<std::size_t>(j)]),
-                    spacing - 1e-9)
+                    spacing - 1e-5)
               << "slots " << i << " and " << j << " are closer than the spacing";
         }
       }
@@ -111,8 +111,8 @@ TEST(LatticeTree, RowsFillLeftToRight) {
   for (std::int32_t r = 0; r < 4; ++r) {
     for (std::int32_t k = 0; k <= r; ++k, ++id) {
       EXPECT_EQ(LatticeRow(id), r) << "UAV " << id;
-      EXPECT_NEAR(l.slots[static_cast<std::size_t>(id)].x, -r * h, 1e-9) << "UAV " << id;
-      EXPECT_NEAR(l.slots[static_cast<std::size_t>(id)].y, (r / 2.0 - k) * w, 1e-9) << "UAV " << id;
+      EXPECT_NEAR(l.slots[static_cast<std::size_t>(id)].x, -r * h, 1e-5) << "UAV " << id;
+      EXPECT_NEAR(l.slots[static_cast<std::size_t>(id)].y, (r / 2.0 - k) * w, 1e-5) << "UAV " << id;
     }
   }
 }
@@ -162,13 +162,13 @@ TEST(LatticeTree, ExplicitTreeSlotsFollowTheLinks) {
   const std::vector<FormationLink> links = {{-1, Side::kLeft}, {3, Side::kLeft}, {0, Side::kRight}, {2, Side::kRight}};
   std::vector<std::int32_t> scratch(4);
   ASSERT_TRUE(IsFormationTree(4, links.data(), scratch.data()));
-  std::vector<Vec3> slots(4);
+  std::vector<Vec3d> slots(4);
   SlotPositions(4, links.data(), 1.0, 30 * kDeg, slots.data(), scratch.data());
-  const Vec3 r = SlotOffset(Side::kRight, 1.0, 30 * kDeg);
-  const Vec3 l = SlotOffset(Side::kLeft, 1.0, 30 * kDeg);
-  EXPECT_NEAR(Distance(slots[2], r), 0, 1e-12);
-  EXPECT_NEAR(Distance(slots[3], r + r), 0, 1e-12);
-  EXPECT_NEAR(Distance(slots[1], r + r + l), 0, 1e-12);
+  const Vec3d r = SlotOffset(Side::kRight, 1.0, 30 * kDeg);
+  const Vec3d l = SlotOffset(Side::kLeft, 1.0, 30 * kDeg);
+  EXPECT_NEAR(Distance(slots[2], r), 0, 1e-5);
+  EXPECT_NEAR(Distance(slots[3], r + r), 0, 1e-5);
+  EXPECT_NEAR(Distance(slots[1], r + r + l), 0, 1e-5);
 }
 
 }  // namespace

@@ -165,7 +165,7 @@ TEST(Messaging, LeaderAnnouncesItsStartOnTheFirstTick) {
 }
 
 TEST(Messaging, FollowerThatLeadsRelaysItsOwnPosition) {
-  const Vec3 offset = SlotOffset(Side::kLeft, 1.0, kPi / 6);
+  const Vec3 offset = ToCore(SlotOffset(Side::kLeft, 1.0, kPiD / 6));
   ControllerParams p;
   p.relays = true;
   Uav relay = Uav::Follower(1, 0, offset, offset, p);
@@ -194,7 +194,7 @@ TEST(Messaging, FollowerThatLeadsRelaysItsOwnPosition) {
 }
 
 TEST(Messaging, FollowerWithoutFollowersSendsNothing) {
-  const Vec3 offset = SlotOffset(Side::kRight, 1.0, kPi / 6);
+  const Vec3 offset = ToCore(SlotOffset(Side::kRight, 1.0, kPiD / 6));
   Uav follower = Uav::Follower(2, 0, offset, offset);
   const ControllerOutput first = follower.Tick({}, {PositionMessage(0, 1, {1, 0, 0})});
   ASSERT_TRUE(follower.LastMove(first).has_value());
@@ -203,7 +203,7 @@ TEST(Messaging, FollowerWithoutFollowersSendsNothing) {
 }
 
 TEST(Messaging, FollowerIgnoresOtherSendersAndStaleSequences) {
-  const Vec3 offset = SlotOffset(Side::kRight, 1.0, kPi / 6);
+  const Vec3 offset = ToCore(SlotOffset(Side::kRight, 1.0, kPiD / 6));
   Uav follower = Uav::Follower(2, 0, offset, offset);
   // a message from a UAV that is not its leader gives it no slot
   const ControllerOutput other = follower.Tick({}, {PositionMessage(5, 1, {1, 0, 0})});

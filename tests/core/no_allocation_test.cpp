@@ -32,7 +32,7 @@ TEST(ControllerNoAllocation, StepNeverAllocates) {
   constexpr int kTicks = 4000;
   static SensorReadings readings[kTicks];
   for (SensorReadings& s : readings) {
-    for (double& r : s.range_m) r = active(rng) ? reading(rng) : kNoReading;
+    for (Real& r : s.range_m) r = active(rng) ? reading(rng) : kNoReading;
     if (active(rng)) s.range_m[rng() % kDirCount] = std::nan("");
   }
   const Vec3 goals[2] = {{4, 1, 1.5}, {6, -1, 1}};
@@ -45,7 +45,7 @@ TEST(ControllerNoAllocation, StepNeverAllocates) {
   follower.leader = 0;
   follower.relays = true;
   follower.layer_offset_m = 0.2;
-  follower.slot_offset = SlotOffset(Side::kLeft, 1.0, kPi / 6);
+  follower.slot_offset = ToCore(SlotOffset(Side::kLeft, 1.0, kPiD / 6));
   follower.has_individual_goal = true;
   follower.individual_goal = {5, 2, 0.5};
   ControllerState ls;
@@ -62,7 +62,7 @@ TEST(ControllerNoAllocation, StepNeverAllocates) {
     ControllerInput in;
     in.time_s = 0.02 * i;
     in.sensors = readings[i];
-    in.position = (i % 3 == 0) ? Vec3{ls.target.x - 0.01, ls.target.y, ls.target.z} : ls.target;
+    in.position = (i % 3 == 0) ? Vec3{ls.target.x - 0.01f, ls.target.y, ls.target.z} : ls.target;
     ControllerStep(leader, &ls, in, &lo);
     ControllerInput fin;
     fin.time_s = in.time_s;

@@ -27,7 +27,7 @@ ControllerParams WithWeights(double a, double b, double c) {
 // --- grid making ------------------------------------------------------------
 
 TEST(Planner, FreeSpaceTargetIsOneLatticeStepTowardTheGoal) {
-  for (double step : {0.1, 0.05, 0.25}) {
+  for (core::Real step : {0.1f, 0.05f, 0.25f}) {
     ControllerParams p;
     p.step_m = step;
     Uav uav = Uav::Leader({0, 0, 1}, {{3, 0, 1}}, p);
@@ -64,7 +64,8 @@ TEST(Planner, XYPhaseMovesInXYThenYZPhaseMovesInYZ) {
       const Vec3 at = uav.state().target;
       const double dx = goal.x - at.x;
       const double dy = goal.y - at.y;
-      if (dx * dx + dy * dy <= 0.1 * 0.1) xy_reached = true;
+      // the XY phase ends on the lattice point nearest the goal's x and y: within half a step
+      if (dx * dx + dy * dy <= 0.05 * 0.05) xy_reached = true;
       const ControllerOutput out = uav.Tick();
       const auto dir = uav.LastMove(out);
       if (out.goal_reached) done = true;
@@ -80,7 +81,7 @@ TEST(Planner, XYPhaseMovesInXYThenYZPhaseMovesInYZ) {
     EXPECT_TRUE(saw_z_move);
     const Vec3 at = uav.state().target;
     const Vec3 e = goal - at;
-    EXPECT_LE(std::sqrt(Dot(e, e)), 0.1 + 1e-9);
+    EXPECT_LE(std::sqrt(Dot(e, e)), 0.1 + 1e-5);
     EXPECT_EQ(uav.state().mode, Mode::kDone);
   }
 }
@@ -218,7 +219,7 @@ TEST(PlannerBlocked, RandomSensorSequencesNeverMoveIntoABlockedDirection) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> reading(0.05, 0.5);
     std::bernoulli_distribution active(0.3);
-    Uav uav = Uav::Leader({0, 0, 1}, {{4, (seed % 3) - 1.0, 1 + (seed % 2) * 0.5}});
+    Uav uav = Uav::Leader({0, 0, 1}, {{4, static_cast<core::Real>((seed % 3) - 1.0), static_cast<core::Real>(1 + (seed % 2) * 0.5)}});
     const double block = uav.params().block_distance_m;
     for (int i = 0; i < 2000; ++i) {
       SensorReadings s;
@@ -248,7 +249,7 @@ TEST(Epbha, OneLateralReadingIsEasyAndSideSteps) {
 
 TEST(Epbha, EasySideStepGoesTowardTheGoalsSide) {
   for (double gy : {1.0, -1.0}) {
-    Uav uav = Uav::Leader({0, 0, 1}, {{3, gy, 1}});
+    Uav uav = Uav::Leader({0, 0, 1}, {{3, static_cast<core::Real>(gy), 1}});
     // the front is blocked and the goal is ahead-left / ahead-right: x is the
     // cheaper axis (A > B) so the obstacle is in the way of the best move
     const ControllerOutput out = uav.Tick(Readings({Dir::kFront}));
@@ -276,8 +277,8 @@ TEST(Epbha, LeaderSideStepsAtLeastHalfTheSpacing) {
     ControllerParams p;
     p.spacing_m = spacing;
     const int steps = sideways_after_one_reading(Uav::Leader({0, 0, 1}, {{3, 0, 1}}, p));
-    EXPECT_GE(steps * p.step_m, spacing / 2 - 1e-9) << "spacing " << spacing;
-    EXPECT_LE(steps * p.step_m, spacing / 2 + 2 * p.step_m + 1e-9) << "spacing " << spacing;
+    EXPECT_GE(steps * p.step_m, spacing / 2 - 1e-5) << "spacing " << spacing;
+    EXPECT_LE(steps * p.step_m, spacing / 2 + 2 * p.step_m + 1e-5) << "spacing " << spacing;
   }
 }
 
@@ -302,7 +303,7 @@ TEST(Epbha, MediumClimbsUntilTheWayAheadIsClearThenCrossesAndComesBackDown) {
     EXPECT_EQ(out.mode, Mode::kAvoidMedium);
     EXPECT_EQ(uav.LastMove(out), Dir::kTop) << "decision " << i;
   }
-  EXPECT_NEAR(uav.state().target.z, z0 + 0.5, 1e-9);
+  EXPECT_NEAR(uav.state().target.z, z0 + 0.5, 1e-5);
   // above it: the way ahead is clear, the partition is below
   const ControllerOutput cross = uav.Tick(Readings({Dir::kBottom}));
   EXPECT_EQ(cross.mode, Mode::kAvoidMedium);
@@ -315,7 +316,7 @@ TEST(Epbha, MediumClimbsUntilTheWayAheadIsClearThenCrossesAndComesBackDown) {
   }
   EXPECT_TRUE(down) << "never came back down after crossing";
   for (int i = 0; i < 40; ++i) uav.Tick();
-  EXPECT_NEAR(uav.state().target.z, z0, 1e-9);
+  EXPECT_NEAR(uav.state().target.z, z0, 1e-5);
 }
 
 TEST(Epbha, LateralAndTopReadingsAreHardAndBackOut) {
@@ -379,7 +380,7 @@ TEST(PlannerFaults, NaNReadingIsNothingAndCounted) {
   EXPECT_EQ(uav.state().nan_readings, 1u);
 
   SensorReadings all;
-  for (double& r : all.range_m) r = std::numeric_limits<double>::quiet_NaN();
+  for (Real& r : all.range_m) r = std::numeric_limits<Real>::quiet_NaN();
   const ControllerOutput out2 = uav.Tick(all);
   EXPECT_EQ(uav.LastMove(out2), Dir::kFront);
   EXPECT_EQ(uav.state().nan_readings, 7u);

@@ -9,6 +9,9 @@
 namespace triflock::core::testing {
 namespace {
 
+// a point given in the world's double precision, as the core holds it
+Vec3 At(double x, double y, double z) { return ToCore(Vec3d{x, y, z}); }
+
 Vec3 Point(const Trail& t, int k) {  // k = 0: the oldest held
   const std::int16_t* q = t.point[(t.head + kTrailPoints - t.count + k) % kTrailPoints];
   return {t.anchor[0] + q[0] * kTrailUnitM, t.anchor[1] + q[1] * kTrailUnitM, t.anchor[2] + q[2] * kTrailUnitM};
@@ -30,7 +33,7 @@ struct TrailFollower {
 
 TEST(Trail, RecordsTheLeadersPositionsHalfAMetreApart) {
   TrailFollower f({-5, 0, 1});
-  for (int i = 0; i <= 30; ++i) f.Hear({0.1 * i, 0, 1});  // 3 m along x, a position every 0.1 m
+  for (int i = 0; i <= 30; ++i) f.Hear(At(0.1 * i, 0, 1));  // 3 m along x, a position every 0.1 m
   ASSERT_EQ(f.trail().count, 7);                         // 0, 0.5, ..., 3.0
   for (int k = 0; k < 7; ++k) {
     EXPECT_NEAR(Point(f.trail(), k).x, 0.5 * k, 1.0 / 64) << k;
@@ -51,10 +54,10 @@ TEST(Trail, HeartbeatsWhileTheLeaderAvoidsAreOnTheTrailToo) {
 TEST(Trail, ALeaderThatComesBackNearWhereItWasCutsTheLoop) {
   TrailFollower f({-5, 0, 1});
   // into a cup 2 m deep and out again beside the way in
-  for (int i = 0; i <= 20; ++i) f.Hear({0.1 * i, 0, 1});
-  for (int i = 0; i <= 20; ++i) f.Hear({2.0 - 0.1 * i, 0.2, 1});
+  for (int i = 0; i <= 20; ++i) f.Hear(At(0.1 * i, 0, 1));
+  for (int i = 0; i <= 20; ++i) f.Hear(At(2.0 - 0.1 * i, 0.2, 1));
   // what is left is the way to the cup's mouth and back out: no trip to the back
-  double deepest = 0;
+  Real deepest = 0;
   for (int k = 0; k < f.trail().count; ++k) deepest = std::max(deepest, Point(f.trail(), k).x);
   EXPECT_LE(f.trail().count, 3);
   EXPECT_LT(deepest, 0.6);
@@ -63,7 +66,7 @@ TEST(Trail, ALeaderThatComesBackNearWhereItWasCutsTheLoop) {
 TEST(Trail, AFullRingForgetsTheOldestPositions) {
   TrailFollower f({-5, 0, 1});
   const int heard = kTrailPoints + 10;
-  for (int i = 0; i < heard; ++i) f.Hear({0.5 * i, 0, 1});
+  for (int i = 0; i < heard; ++i) f.Hear(At(0.5 * i, 0, 1));
   ASSERT_EQ(f.trail().count, kTrailPoints);
   EXPECT_NEAR(Point(f.trail(), 0).x, 0.5 * (heard - kTrailPoints), 1.0 / 64);
   EXPECT_NEAR(Point(f.trail(), kTrailPoints - 1).x, 0.5 * (heard - 1), 1.0 / 64);
@@ -148,7 +151,7 @@ SensorReadings WallReadings(Vec3 at, double mirror) {
 // Flies the follower through the leader's messages and on, the wall sensed
 // all the while; true when it gets behind the wall within `ticks` decisions.
 bool PassesTheWall(double m, int ticks) {
-  TrailFollower f({1.5, -0.4 * m, 1}, {0, -0.4 * m, 0});
+  TrailFollower f(At(1.5, -0.4 * m, 1), At(0, -0.4 * m, 0));
   auto tick = [&](std::vector<Message> inbox) {
     const Vec3 at = f.uav.state().target;
     EXPECT_FALSE(at.x > 1.85 && at.x < 2.15 && at.y * m < 1.5) << "in the wall at " << at.x << ", " << at.y;
@@ -157,9 +160,9 @@ bool PassesTheWall(double m, int ticks) {
   };
   auto hear = [&](Vec3 leader) { return tick({PositionMessage(0, f.sequence++, leader)}); };
   bool passed = false;
-  for (int i = 0; i <= 24; ++i) passed |= hear({1.5, 0.1 * i * m, 1});       // along the wall
-  for (int i = 1; i <= 15; ++i) passed |= hear({1.5 + 0.1 * i, 2.4 * m, 1});  // through the opening
-  for (int i = 1; i <= 24; ++i) passed |= hear({3.0, (2.4 - 0.1 * i) * m, 1});  // back behind the wall
+  for (int i = 0; i <= 24; ++i) passed |= hear(At(1.5, 0.1 * i * m, 1));       // along the wall
+  for (int i = 1; i <= 15; ++i) passed |= hear(At(1.5 + 0.1 * i, 2.4 * m, 1));  // through the opening
+  for (int i = 1; i <= 24; ++i) passed |= hear(At(3.0, (2.4 - 0.1 * i) * m, 1));  // back behind the wall
   for (int i = 0; i < ticks && !passed; ++i) passed = tick({});
   return passed;
 }

@@ -42,7 +42,7 @@ Flight ExpectReached(const std::vector<Box>& obstacles, double bound_s, Vec3 goa
   EXPECT_GT(m.min_clearance_m, 0.1);  // never closer than the UAV radius
   const Vec3 end = f.path.back();
   const Vec3 e = goal - end;
-  EXPECT_LE(std::sqrt(core::Dot(e, e)), 0.1 + 1e-9);
+  EXPECT_LE(std::sqrt(core::Dot(e, e)), 0.1 + 1e-6);
   return f;
 }
 
@@ -65,7 +65,7 @@ TEST(EpbhaEscape, PiPartitionOpenTowardItMedium) {
   // it passed over the partition and came back to its altitude
   EXPECT_TRUE(f.Saw(core::Mode::kAvoidMedium));
   EXPECT_GT(f.max_z, 1.8 + 0.1);
-  EXPECT_NEAR(f.path.back().z, kStart.z, 1e-9);
+  EXPECT_NEAR(f.path.back().z, kStart.z, 1e-6);  // (the controller's float)
 }
 
 // A box open toward the UAV with a lid: inside, lateral and top sensors are

@@ -27,7 +27,7 @@ struct Frame {
 
 Frame FrameOf(Dir d, int across_axis) {
   Frame f;
-  f.axis = core::UnitOf(d);
+  f.axis = core::ToWorld(core::UnitOf(d));
   f.across[across_axis] = 1.0;
   return f;
 }
@@ -203,7 +203,7 @@ TEST(ConeToArena, FaceBesideIsMetAtTheConesEdge) {
 TEST(ConeToSphere, SphereOnTheAxisReadsDistanceMinusRadius) {
   const Vec3 p{1, 1, 1};
   for (const SensorCase& c : kSensors) {
-    const Vec3 axis = core::UnitOf(c.dir);
+    const Vec3 axis = core::ToWorld(core::UnitOf(c.dir));
     for (double dist : {0.2, 0.35, 0.6}) {
       EXPECT_NEAR(ConeToSphere(p + dist * axis, 0.1, p, c.dir, kCos, kSin), dist - 0.1, 1e-12) << c.name;
       EXPECT_LT(ConeToSphere(p - dist * axis, 0.1, p, c.dir, kCos, kSin), 0.0) << c.name << ": behind";

@@ -19,6 +19,10 @@
 namespace triflock::sim {
 namespace {
 
+void ExpectNear(triflock::sim::Vec3 a, triflock::sim::Vec3 b) {
+  for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(a[axis], b[axis], 1e-6) << "axis " << axis;
+}
+
 WorldDef OpenArena() {
   WorldDef def;
   def.name = "groups";
@@ -42,12 +46,13 @@ TEST(GroupWorld, TrianglesOfThreeWithTheirOwnLeadersAndGoals) {
   EXPECT_EQ(world.Link(7).leader, 6);
   EXPECT_EQ(world.TeamSize(2), 2);
   // followers start on their slots behind their own leader
-  EXPECT_EQ(world.Start(4), world.Start(3) + world.slot_offset_of_side[static_cast<int>(world.Link(4).side)]);
-  EXPECT_EQ(world.Start(7), (Vec3{0, 5, 1.2}) + world.Slot(7));
+  // (to float precision: a start is where its controller, in float, holds it)
+  ExpectNear(world.Start(4), world.Start(3) + core::ToWorld(world.slot_offset_of_side[static_cast<int>(world.Link(4).side)]));
+  ExpectNear(world.Start(7), (Vec3{0, 5, 1.2}) + world.Slot(7));
   // each UAV's parameters carry its team's goal
-  EXPECT_EQ(world.Params(3).waypoints[0], (Vec3{12, 2, 1.5}));
-  EXPECT_EQ(world.Params(4).waypoints[0], (Vec3{12, 2, 1.5}));
-  EXPECT_EQ(world.Params(7).waypoints[0], (Vec3{8, 6, 1.0}));
+  EXPECT_EQ(world.Params(3).waypoints[0], core::ToCore(Vec3{12, 2, 1.5}));
+  EXPECT_EQ(world.Params(4).waypoints[0], core::ToCore(Vec3{12, 2, 1.5}));
+  EXPECT_EQ(world.Params(7).waypoints[0], core::ToCore(Vec3{8, 6, 1.0}));
   EXPECT_EQ(world.Params(0).leader, -1);
   EXPECT_TRUE(world.Params(0).relays);
   EXPECT_FALSE(world.Params(1).relays);
@@ -94,7 +99,7 @@ TEST(GroupWorld, AFailedTeamLeaderIsReplacedFromItsOwnTeam) {
   EXPECT_EQ(repairs, expected);
   EXPECT_EQ(sim.leaders()[5], 4);
   // the slot 5 holds now is its plan slot relative to 4's
-  EXPECT_EQ(world.SlotOffset(5, 4), world.Slot(5) - world.Slot(4));
+  ExpectNear(world.SlotOffset(5, 4), world.Slot(5) - world.Slot(4));
   const Metrics m = sim.metrics();
   EXPECT_EQ(m.uav_failures, 1);
   EXPECT_EQ(m.repairs, 2);

@@ -120,10 +120,11 @@ TEST(Simulation, StartsOnTheSlotsOfTheFormation) {
   const World world = BuildWorld(SwarmWorld(5));
   const Simulation sim(world, 1);
   for (std::int32_t i = 0; i < 5; ++i) {
+    // (to float: a start is where its controller, in float, holds it)
     const Vec3 slot = world.def.swarm.leader_start + world.Slot(i);
-    EXPECT_EQ(sim.x()[static_cast<std::size_t>(i)], slot.x);
-    EXPECT_EQ(sim.y()[static_cast<std::size_t>(i)], slot.y);
-    EXPECT_EQ(sim.z()[static_cast<std::size_t>(i)], slot.z);
+    EXPECT_NEAR(sim.x()[static_cast<std::size_t>(i)], slot.x, 1e-6);
+    EXPECT_NEAR(sim.y()[static_cast<std::size_t>(i)], slot.y, 1e-6);
+    EXPECT_NEAR(sim.z()[static_cast<std::size_t>(i)], slot.z, 1e-6);
   }
 }
 
@@ -131,8 +132,10 @@ TEST(Simulation, UavMovesAtMostItsSpeedPerStep) {
   const World world = BuildWorld(SwarmWorld(5, 30));
   Simulation sim(world, 1);
   const double dt = world.def.sim.dt;
-  const double leader_max = world.def.uav.speed * dt + 1e-9;
-  const double follower_max = world.def.uav.speed * world.def.uav.boost * dt + 1e-9;
+  // a target within a micrometre beyond a step is reached in it (the targets are the core's floats,
+  // docs/architecture.md): at most that much over speed x dt
+  const double leader_max = world.def.uav.speed * dt + 1e-6 + 1e-9;
+  const double follower_max = world.def.uav.speed * world.def.uav.boost * dt + 1e-6 + 1e-9;
   std::vector<double> px = sim.x(), py = sim.y(), pz = sim.z();
   while (!sim.Finished()) {
     sim.Step();

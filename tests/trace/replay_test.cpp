@@ -73,7 +73,7 @@ std::size_t FirstOutputOffset(const std::vector<std::uint8_t>& bytes) {
   const std::size_t params = trace::SizeOf([&](trace::Sizer& v) { trace::VisitParams(v, p); });
   const std::size_t state = trace::SizeOf([&](trace::Sizer& v) { trace::VisitState(v, s); });
   const std::size_t input = trace::SizeOf([&](trace::Sizer& v) { trace::VisitInput(v, in); });
-  const std::size_t vec3 = 24, link = 5;
+  const std::size_t vec3 = 3 * sizeof(core::Real), link = 5;
   std::size_t at = 20;
   const auto count = trace::DecodeField<std::uint32_t>(bytes.data() + 12);
   for (std::uint32_t i = 0; i < count; ++i) {
@@ -117,15 +117,15 @@ TEST(Trace, ARecordedOutputThatDiffersIsNamedWithItsUavAndTick) {
   const Recorded r = Record("scenarios/free-space.yaml", {"planner.memory_kib=0"});
   std::vector<std::uint8_t> bad = r.trace;
   const std::size_t output = FirstOutputOffset(bad);
-  bad[output + 7] ^= 0x01;  // the last byte of output.target.x: its sign
+  bad[output + sizeof(core::Real) - 1] ^= 0x01;  // the last byte of output.target.x: its sign
   const trace::ReplayResult result = ReplayBytes(bad);
   ASSERT_EQ(result.status, trace::ReplayStatus::kMismatch);
   EXPECT_STREQ(result.field, "output.target");
   EXPECT_EQ(result.uav, 0u);
   EXPECT_EQ(result.tick, 0u);
-  // the speed, two fields on
+  // the speed, the field after the target
   bad = r.trace;
-  bad[output + 3 * 8] ^= 0x01;
+  bad[output + 3 * sizeof(core::Real)] ^= 0x01;
   const trace::ReplayResult speed = ReplayBytes(bad);
   ASSERT_EQ(speed.status, trace::ReplayStatus::kMismatch);
   EXPECT_STREQ(speed.field, "output.speed_mps");
@@ -154,7 +154,7 @@ TEST(Trace, ACutOrForeignTraceIsRefused) {
   EXPECT_EQ(f.status, trace::ReplayStatus::kBadTrace);
   EXPECT_STREQ(f.field, "magic");
   std::vector<std::uint8_t> later = r.trace;
-  later[8] = 2;  // version 2
+  later[8] = static_cast<std::uint8_t>(trace::kVersion + 1);  // a later version
   EXPECT_STREQ(ReplayBytes(later).field, "version");
 }
 

@@ -46,13 +46,13 @@ constexpr const char* ModeName(Mode mode) {
 enum class Phase : std::uint8_t { kXY = 0, kYZ = 1, kXZ = 2 };
 
 // Sensor reading meaning "nothing inside the cone within range".
-inline constexpr double kNoReading = -1.0;
+inline constexpr Real kNoReading = -1.0f;
 
 struct SensorReadings {
   // m, distance from the UAV centre to the nearest obstacle point inside each
   // cone (index = Dir), or kNoReading. NaN readings are treated as nothing and
   // counted as faults.
-  double range_m[kDirCount] = {kNoReading, kNoReading, kNoReading,
+  Real range_m[kDirCount] = {kNoReading, kNoReading, kNoReading,
                                kNoReading, kNoReading, kNoReading};
 };
 
@@ -62,7 +62,7 @@ struct SensorReadings {
 // bounded ring. Lives in the caller's ControllerWorkspace; positions are
 // stored in kTrailUnitM units relative to `anchor` (the first one recorded).
 inline constexpr int kTrailPoints = 64;
-inline constexpr double kTrailUnitM = 1.0 / 32.0;
+inline constexpr Real kTrailUnitM = 1.0f / 32.0f;
 struct Trail {
   float anchor[3] = {0, 0, 0};           // m, world frame
   std::int16_t point[kTrailPoints][3] = {};  // kTrailUnitM units from the anchor; ring
@@ -170,30 +170,30 @@ struct ControllerWorkspace {
 struct ControllerParams {
   std::int32_t id = 0;
   // planner
-  double step_m = 0.1;                   // lattice step d
-  double weights[3] = {4.0, 2.0, 2.0};   // A, B, C of the coordinate cost
-  double accuracy_m = 0.1;               // a goal is reached within this distance
-  double sensor_range_m = 0.5;           // S_d: a reading at or below it is "active"
-  double clearance_m = 0.15;             // least distance a move may leave to what a sensor sees
-  double block_distance_m = 0.39;        // a direction whose reading is below this is blocked
-  double keep_out_m = 0.15;              // a reading below it makes the UAV back away first
+  Real step_m = 0.1f;                   // lattice step d
+  Real weights[3] = {4.0f, 2.0f, 2.0f};   // A, B, C of the coordinate cost
+  Real accuracy_m = 0.1f;               // a goal is reached within this distance
+  Real sensor_range_m = 0.5f;           // S_d: a reading at or below it is "active"
+  Real clearance_m = 0.15f;             // least distance a move may leave to what a sensor sees
+  Real block_distance_m = 0.39f;        // a direction whose reading is below this is blocked
+  Real keep_out_m = 0.15f;              // a reading below it makes the UAV back away first
   // vehicle
-  double speed_mps = 0.5;
-  double boost = 2.0;                    // follower catch-up speed factor
+  Real speed_mps = 0.5f;
+  Real boost = 2.0f;                    // follower catch-up speed factor
   // formation
   std::int32_t leader = -1;              // -1: the team leader
   Vec3 slot_offset;                      // m, this UAV's slot relative to its leader
-  double spacing_m = 1.0;                // I_d
-  double slot_tolerance_m = 0.25;
-  double layer_offset_m = 0.0;           // altitude offset of this UAV's layer in narrow passages
+  Real spacing_m = 1.0f;                // I_d
+  Real slot_tolerance_m = 0.25f;
+  Real layer_offset_m = 0.0f;           // altitude offset of this UAV's layer in narrow passages
   bool relays = false;                   // true when this UAV leads followers of its own
   // mission (caller-owned storage, read only)
   const Vec3* waypoints = nullptr;       // the team's waypoints; the last is the team goal
   std::int32_t waypoint_count = 0;
   bool has_individual_goal = false;
   Vec3 individual_goal;
-  double depart_time_s = 0.0;            // team leader: hover until then (followers assemble)
-  double dissolve_repeat_s = 1.0;        // dissolve beacon period after the team goal
+  Real depart_time_s = 0.0f;            // team leader: hover until then (followers assemble)
+  Real dissolve_repeat_s = 1.0f;        // dissolve beacon period after the team goal
   // the team's formation plan (caller-owned, read only), for repairing the
   // tree: entry k is UAV team_first + k, and so are the leaders it names
   // (links[0].leader = -1: the team's first UAV leads it)
@@ -201,18 +201,18 @@ struct ControllerParams {
   const Vec3* team_slots = nullptr;      // m, every team member's slot relative to the team's first UAV
   std::int32_t count = 0;                // UAVs in the team
   std::int32_t team_first = 0;           // id of the team's first UAV
-  double heartbeat_s = 0.5;              // a leader's alive beacon when it has sent nothing else
-  double failure_timeout_s = 3.0;        // silence after which a follower deems its leader failed
+  Real heartbeat_s = 0.5f;              // a leader's alive beacon when it has sent nothing else
+  Real failure_timeout_s = 3.0f;        // silence after which a follower deems its leader failed
   // planning with memory (docs/algorithm.md §12): this UAV's workspace, owned
   // by the caller and written by the controller (null: memoryless)
   ControllerWorkspace* workspace = nullptr;
   // beacons (docs/algorithm.md §12): a move that would end nearer than this to
   // a neighbour's beacon (its position or the way to its target) and nearer
   // than it is now is blocked; 0: no beacon rule
-  double separation_m = 0.0;
+  Real separation_m = 0.0f;
   // the arena's faces (a UAV knows the room it flies in): m, world frame
-  Vec3 arena_min{-1e9, -1e9, -1e9};
-  Vec3 arena_max{1e9, 1e9, 1e9};
+  Vec3 arena_min{-1e9f, -1e9f, -1e9f};
+  Vec3 arena_max{1e9f, 1e9f, 1e9f};
 };
 
 // EPBHA maneuver in progress.
@@ -239,13 +239,13 @@ struct ControllerState {
   Vec3 origin;                  // m, the coordinate the current move started from
   Vec3 hit_point;               // EPBHA: m, where the current follow began
   Vec3 loop_mark;               // EPBHA: m, Brent cycle detection: the remembered coordinate
-  double last_heard_s = 0.0;    // formation: when the leader was last heard
-  double next_heartbeat_s = 0.0;
-  double hold_z = 0.0;          // phase-held: m, XY-phase altitude
-  double hold_x = 0.0;          // phase-held: m, YZ-phase x (XZ phase: its y)
-  double climb_min_z = 0.0;     // EPBHA: m, a climb goes at least this high (above a box's lid)
-  double best_cost = 0.0;       // EPBHA: lowest goal cost seen for the current goal
-  double next_beacon_s = 0.0;   // messaging: when the dissolve is repeated next
+  Real last_heard_s = 0.0f;    // formation: when the leader was last heard
+  Real next_heartbeat_s = 0.0f;
+  Real hold_z = 0.0f;          // phase-held: m, XY-phase altitude
+  Real hold_x = 0.0f;          // phase-held: m, YZ-phase x (XZ phase: its y)
+  Real climb_min_z = 0.0f;     // EPBHA: m, a climb goes at least this high (above a box's lid)
+  Real best_cost = 0.0f;       // EPBHA: lowest goal cost seen for the current goal
+  Real next_beacon_s = 0.0f;   // messaging: when the dissolve is repeated next
   // --- 4-byte fields
   Position3f leader_position;   // follower: m, last position received from the leader
   std::int32_t waypoint = 0;    // team leader: index of the current waypoint
@@ -315,7 +315,7 @@ static_assert(kBeaconBytes <= kMaxMessageBytes, "a beacon must fit a Crazyflie r
 inline constexpr std::int32_t kMaxBeacons = 8;  // the nearest neighbours' beacons a controller gets
 
 struct ControllerInput {
-  double time_s = 0.0;
+  Real time_s = 0.0f;
   Vec3 position;                   // m, the UAV's own position estimate
   SensorReadings sensors;
   const Message* inbox = nullptr;  // messages received since the last tick
@@ -328,7 +328,7 @@ struct ControllerInput {
 
 struct ControllerOutput {
   Vec3 target;                // m, where to fly now
-  double speed_mps = 0.0;     // at most this fast
+  Real speed_mps = 0.0f;     // at most this fast
   Mode mode = Mode::kWait;
   bool send = false;          // broadcast `message` to this UAV's followers
   Message message;

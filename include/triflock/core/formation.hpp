@@ -23,7 +23,7 @@ struct FormationLink {
 };
 
 // Offset of a follower's slot from its leader, in metres.
-Vec3 SlotOffset(Side side, double spacing_m, double half_angle_rad);
+Vec3d SlotOffset(Side side, double spacing_m, double half_angle_rad);  // (set-up, in double)
 
 // Fills links[0..count) with the deterministic lattice tree (links[0] is the
 // team leader with leader = -1). Ids run row by row, left (+y) to right; slot
@@ -58,6 +58,6 @@ inline bool IsFormationTree(std::int32_t count, const FormationLink* links, std:
 // the tree: offsets[0] = {0,0,0}. Requires IsFormationTree; `scratch` holds
 // `count` entries of workspace. O(count).
 void SlotPositions(std::int32_t count, const FormationLink* links, double spacing_m,
-                   double half_angle_rad, Vec3* offsets, std::int32_t* scratch);
+                   double half_angle_rad, Vec3d* offsets, std::int32_t* scratch);
 
 }  // namespace triflock::core

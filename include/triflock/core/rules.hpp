@@ -46,7 +46,7 @@ float PlanLayer(const ScenarioValues& v, double slot_y);
 // s, when a team leader sets off when its followers start away from their
 // slots: starts[i] is UAV i's start, leader_start + slots[i] its slot, for
 // i in [1, count) (0 when they start on them: the assembly time).
-double TeamDepartTime(const ScenarioValues& v, Vec3 leader_start, const Vec3* slots, const Vec3* starts,
+double TeamDepartTime(const ScenarioValues& v, Vec3d leader_start, const Vec3d* slots, const Vec3d* starts,
                       std::int32_t count);
 
 }  // namespace triflock::core

@@ -8,21 +8,48 @@
 
 namespace triflock::core {
 
-// every length is in metres, every time in seconds.
-struct Vec3 {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;
+// The core computes in single precision (docs/onboard.md): a Cortex-M4F's FPU
+// does float, and double only in software. The simulator's world is double; it
+// converts at the sensor and command boundary.
+using Real = float;
 
-  constexpr double& operator[](int axis) { return axis == 0 ? x : (axis == 1 ? y : z); }
-  constexpr double operator[](int axis) const { return axis == 0 ? x : (axis == 1 ? y : z); }
+// every length is in metres, every time in seconds. The core's vectors are
+// Vec3 (Real); the simulator's world is Vec3d (double).
+template <class T>
+struct BasicVec3 {
+  T x = 0;
+  T y = 0;
+  T z = 0;
+
+  constexpr T& operator[](int axis) { return axis == 0 ? x : (axis == 1 ? y : z); }
+  constexpr T operator[](int axis) const { return axis == 0 ? x : (axis == 1 ? y : z); }
 };
+using Vec3 = BasicVec3<Real>;
+using Vec3d = BasicVec3<double>;
 
-constexpr Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-constexpr Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-constexpr Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
-constexpr double Dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-constexpr bool operator==(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+template <class T>
+constexpr BasicVec3<T> operator+(BasicVec3<T> a, BasicVec3<T> b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+constexpr BasicVec3<T> operator-(BasicVec3<T> a, BasicVec3<T> b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+constexpr BasicVec3<T> operator*(T s, BasicVec3<T> a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class T>
+constexpr T Dot(BasicVec3<T> a, BasicVec3<T> b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class T>
+constexpr bool operator==(BasicVec3<T> a, BasicVec3<T> b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+// the boundary between the simulator's world and the core: rounded to float, widened exactly
+constexpr Vec3 ToCore(Vec3d v) { return {static_cast<Real>(v.x), static_cast<Real>(v.y), static_cast<Real>(v.z)}; }
+constexpr Vec3d ToWorld(Vec3 v) { return {v.x, v.y, v.z}; }
 
 // The six sensor / move directions, in the fixed tie-break order of the planner.
 enum class Dir : std::uint8_t { kFront = 0, kBack = 1, kLeft = 2, kRight = 3, kTop = 4, kBottom = 5 };
@@ -35,7 +62,7 @@ constexpr const char* DirName(Dir d) {
 }
 
 constexpr int AxisOf(Dir d) { return static_cast<int>(d) / 2; }             // 0 x, 1 y, 2 z
-constexpr double SignOf(Dir d) { return (static_cast<int>(d) % 2) == 0 ? 1.0 : -1.0; }
+constexpr Real SignOf(Dir d) { return (static_cast<int>(d) % 2) == 0 ? 1.0f : -1.0f; }
 constexpr Dir Opposite(Dir d) { return static_cast<Dir>(static_cast<int>(d) ^ 1); }
 constexpr Dir DirOf(int axis, bool positive) { return static_cast<Dir>(axis * 2 + (positive ? 0 : 1)); }
 constexpr Vec3 UnitOf(Dir d) {
@@ -44,10 +71,11 @@ constexpr Vec3 UnitOf(Dir d) {
   return v;
 }
 
-constexpr double Abs(double v) { return v < 0.0 ? -v : v; }
-constexpr double Min(double a, double b) { return a < b ? a : b; }
-constexpr double Max(double a, double b) { return a > b ? a : b; }
+constexpr Real Abs(Real v) { return v < 0.0f ? -v : v; }
+constexpr Real Min(Real a, Real b) { return a < b ? a : b; }
+constexpr Real Max(Real a, Real b) { return a > b ? a : b; }
 
-inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr Real kPi = 3.14159265358979323846f;
+inline constexpr double kPiD = 3.14159265358979323846;  // for the set-up and the simulator, in double
 
 }  // namespace triflock::core

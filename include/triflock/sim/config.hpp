@@ -13,7 +13,7 @@
 
 namespace triflock::sim {
 
-using core::Vec3;
+using Vec3 = core::Vec3d;  // the world in double; the core in float (core::Vec3d)
 
 struct Box {
   Vec3 min;  // m

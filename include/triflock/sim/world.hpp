@@ -27,6 +27,18 @@ class ObstacleIndex;  // the simulator's spatial index of the boxes (src/sim/obs
 // its own goal); what every team shares (the formation plan) and what each
 // team has (its start, goal, first UAV) is kept once, so a million UAVs in
 // small teams cost some 26 bytes each here.
+// v rounded to float, component by component, back in double: where a
+// controller (in float) holds a position. (Through volatile: g++ 12 at -O3
+// vectorises the round trip of a pair of components and drops the rounding.)
+inline Vec3 RoundedToFloat(Vec3 v) {
+  Vec3 out;
+  for (int a = 0; a < 3; ++a) {
+    volatile float f = static_cast<float>(v[a]);
+    out[a] = f;
+  }
+  return out;
+}
+
 struct World {
   World() = default;
   World(World&&) = default;
@@ -42,9 +54,10 @@ struct World {
   // team is a prefix of a larger one's).
   std::vector<core::FormationLink> plan_links;
   std::vector<Vec3> plan_slots;                 // m, entry k's slot relative to entry 0
+  std::vector<core::Vec3> core_plan_slots;      // the same, as the controllers get them (float)
   std::vector<float> plan_layer;                // entry k's passage layer (a whole number, exact in a float)
   std::vector<std::int32_t> plan_first_follower;  // lowest entry that follows entry k, -1 for none
-  std::vector<Vec3> starts;                     // m, start of each UAV (one team); empty: team_start + slot
+  std::vector<Vec3> starts;                     // m, start of each UAV (one team, rounded to float); empty: team_start + slot
   std::vector<Vec3> team_start;                 // m, per team: its leader's start (group worlds)
   std::shared_ptr<const ObstacleIndex> obstacles;  // the boxes (def.obstacles) indexed for the sensors
   struct Failure {
@@ -60,12 +73,13 @@ struct World {
   std::vector<std::int32_t> team_leader;        // per team: its first UAV
   std::vector<std::int32_t> team_waypoint_start;
   std::vector<Vec3> waypoints;
+  std::vector<core::Vec3> core_waypoints;       // the same, as the controllers get them (float)
   std::vector<double> team_depart_s;            // s, per team: its leader hovers until then (empty: 0)
 
   // controller parameters: one shared template, completed per UAV by FillParams
   // (a million UAVs need not hold a million copies of the same numbers)
   core::ControllerParams base_params;
-  Vec3 slot_offset_of_side[2];                  // m, a follower's slot relative to its leader
+  core::Vec3 slot_offset_of_side[2];            // m, a follower's slot relative to its leader
   double layer_m = 0.0;                         // m, one altitude layer of a narrow passage
   std::vector<IndividualGoal> individual;       // sorted by UAV
   std::vector<std::uint8_t> has_individual;     // per UAV (empty: none has an individual goal)
@@ -101,9 +115,10 @@ struct World {
   // m, UAV i's slot relative to its team's leader
   Vec3 Slot(std::int32_t i) const { return plan_slots[static_cast<std::size_t>(i - TeamFirst(i))]; }
   // m, where UAV i starts
+  // (where its controller, in float, holds it: the start rounded to float)
   Vec3 Start(std::int32_t i) const {
     if (!starts.empty()) return starts[static_cast<std::size_t>(i)];
-    return team_start[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])] + Slot(i);
+    return RoundedToFloat(team_start[static_cast<std::size_t>(team_of[static_cast<std::size_t>(i)])] + Slot(i));
   }
   // UAV i leads followers of its own in the plan
   bool Relays(std::int32_t i) const {
@@ -113,7 +128,9 @@ struct World {
   // m, the slot of follower i relative to `leader`, the UAV it follows now:
   // the controller's own rule (core::SlotOffsetTo) on UAV i's parameters, so
   // the formation error is measured from the slot the controller flies to
-  Vec3 SlotOffset(std::int32_t i, std::int32_t leader) const { return core::SlotOffsetTo(Params(i), leader); }
+  Vec3 SlotOffset(std::int32_t i, std::int32_t leader) const {
+    return core::ToWorld(core::SlotOffsetTo(Params(i), leader));
+  }
   // The controller parameters of UAV i (the same values for the whole flight).
   void FillParams(std::int32_t i, core::ControllerParams* params) const {
     *params = base_params;

@@ -53,7 +53,7 @@ template <class V>
 void VisitParams(V& v, core::ControllerParams& p) {
   v("params.id", p.id);
   v("params.step_m", p.step_m);
-  for (double& w : p.weights) v("params.weights", w);
+  for (core::Real& w : p.weights) v("params.weights", w);
   v("params.accuracy_m", p.accuracy_m);
   v("params.sensor_range_m", p.sensor_range_m);
   v("params.clearance_m", p.clearance_m);
@@ -237,7 +237,7 @@ template <class V>
 void VisitInput(V& v, core::ControllerInput& in) {
   v("input.time_s", in.time_s);
   VisitVec3(v, "input.position", in.position);
-  for (double& r : in.sensors.range_m) v("input.range_m", r);
+  for (core::Real& r : in.sensors.range_m) v("input.range_m", r);
   v("input.inbox_count", in.inbox_count);
   v("input.beacon_count", in.beacon_count);
 }

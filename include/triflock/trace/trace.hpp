@@ -5,7 +5,8 @@
 // I/O): the replayer reads through a caller's callback and carves its memory
 // from a caller's arena.
 //
-// Format version 1, every number little-endian, every record field by field
+// Format version 2 (version 1 held the reals as binary64; now binary32, the
+// core's core::Real), every number little-endian, every record field by field
 // (trace/fields.hpp):
 //   header  "TFTRACE1", u32 version, u32 UAV count, u32 map words a UAV (0: memoryless)
 //   per UAV params, u8 + waypoints, u8 + links, u8 + team slots, initial state
@@ -25,7 +26,7 @@
 namespace triflock::trace {
 
 inline constexpr char kMagic[8] = {'T', 'F', 'T', 'R', 'A', 'C', 'E', '1'};
-inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::uint32_t kVersion = 2;
 inline constexpr std::uint8_t kTagTick = 1;
 inline constexpr std::uint8_t kTagEnd = 2;
 inline constexpr std::uint8_t kFlagMapHandedOver = 1;
