@@ -370,14 +370,19 @@ bool OnCentre(const ControllerParams& params, Vec3 at, Vec3 p) {
 }
 
 // The map hands the decisions back to the reactive rules, which start
-// counting their progress afresh.
-void Disengage(ControllerState* state, PlanMapLink& link, std::int16_t rest) {
+// counting their progress afresh (unless keep_count: a dissolved follower
+// brought into its slot's cell goes on counting, so that one whose slot is
+// in or against an obstacle settles by the slot rules, SettleAtSlot, rather
+// than leaving the cell and being flown back to it to the end of the mission).
+void Disengage(ControllerState* state, PlanMapLink& link, std::int16_t rest, bool keep_count = false) {
   PlanMap& m = *link.plan;
   m.engaged = false;
   m.next = -1;
   link.rest = rest;
-  state->stall = 0;
-  state->best_cost = kHuge;
+  if (!keep_count) {
+    state->stall = 0;
+    state->best_cost = kHuge;
+  }
   state->hold_z = state->target.z;  // the phases hold where the map left it
   state->hold_x = state->target.x;
   ResetManeuver(state);
@@ -450,7 +455,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
   // two cells nearer the goal than the reactive rules ever came, or in the
   // goal's cell: they fly on (a fine lattice passes gaps a cell closes)
   if (own == goal_cell || static_cast<Real>(left_m) < static_cast<Real>(link.best_m) - 2.0 * CellM(m)) {
-    Disengage(state, link, 0);
+    Disengage(state, link, 0, own == goal_cell && !may_prove);
     return false;
   }
   if (m.decisions > kMapMaxDecisions) {
