@@ -275,7 +275,7 @@ void ExpectTheTrailBringsEveryoneThrough(const fs::path& scenario, int uavs, int
 }
 
 TEST(Scenarios, DoubleCupFollowersRetraceTheLeadersTrail) {
-  ExpectTheTrailBringsEveryoneThrough(Scenario("double-cup"), 5, 1);
+  ExpectTheTrailBringsEveryoneThrough(Scenario("double-cup"), 5, 2);
 }
 
 TEST(Scenarios, PartitionThenSlabFollowerRetracesTheLeadersTrail) {
