@@ -104,12 +104,18 @@ echo "firmware: the host flies the same outputs (digest ${host_digest#smoke:   d
 
 # shipped scenarios' traces (triflock run --trace, docs/onboard.md) replayed on the target: every
 # tick's outputs and state after bit for bit the host's; TIM2 counts the instructions of each
-# decision (-icount shift=0: one count a guest instruction)
+# decision (-icount shift=0: one count a guest instruction). Twice: the MinSizeRel build above, with
+# the core's assertions on, and a Release build (-O2, assertions off), the one a flight would fly,
+# whose counts are the cost docs/onboard.md quotes
 triflock=${TRIFLOCK:-build/triflock}
 if [ ! -x "$triflock" ]; then
   echo "firmware: $triflock is not built (the README's first command builds it; or set TRIFLOCK)" >&2
   exit 1
 fi
+release=build-fw-release
+cmake -S ports/stm32f405 -B "$release" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
+cmake --build "$release" -j "$(nproc)" --target replay >/dev/null
 for name in paper-five-uavs double-cup sealed-goal lossy-radio; do
   dir=$build/replay/$name
   mkdir -p "$dir"
@@ -119,15 +125,21 @@ for name in paper-five-uavs double-cup sealed-goal lossy-radio; do
     echo "firmware: triflock run --trace failed on $name (exit status $status)" >&2
     exit 1
   fi
-  status=0
-  (cd "$dir" && timeout 300 qemu-system-arm -M netduinoplus2 -nographic -icount shift=0 \
-    -semihosting-config enable=on,target=native -kernel "$OLDPWD/$build/replay.elf" </dev/null >replay.log 2>&1) ||
-    status=$?
-  sed "s/^replay:/replay $name:/" "$dir/replay.log"
-  if [ "$status" -ne 0 ] || ! grep -qx "replay: identical" "$dir/replay.log"; then
-    echo "firmware: the target's replay of $name differs from the host's (exit status $status)" >&2
-    exit 1
-  fi
+  for firmware in "$build" "$release"; do
+    label="replay $name"
+    [ "$firmware" = "$release" ] && label="replay $name (Release)"
+    status=0
+    (cd "$dir" && timeout 300 qemu-system-arm -M netduinoplus2 -nographic -icount shift=0 \
+      -semihosting-config enable=on,target=native -kernel "$OLDPWD/$firmware/replay.elf" </dev/null >replay.log 2>&1) ||
+      status=$?
+    sed "s/^replay:/$label:/" "$dir/replay.log"
+    if [ "$status" -ne 0 ] || ! grep -qx "replay: identical" "$dir/replay.log"; then
+      echo "firmware: the target's replay of $name ($firmware) differs from the host's (exit status $status)" >&2
+      exit 1
+    fi
+  done
 done
-arm-none-eabi-size "$build/replay.elf"
+arm-none-eabi-size "$build/replay.elf" "$release/replay.elf"
+echo "firmware: the core's objects, Release"
+arm-none-eabi-size -t "$release/libtriflock_core.a" | tail -1
 echo "firmware: ok"

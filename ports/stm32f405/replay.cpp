@@ -49,9 +49,30 @@ Costs g_costs;  // (the firmware's, not the core's: the core keeps no globals)
 // the arena: every UAV's parameters, state, workspace and map
 alignas(8) std::uint8_t g_arena[64 * 1024];
 
-void Before(void*) { g_costs.start = Now(); }
+// the core's own stack: before each tick the window below the replayer's
+// stack pointer is painted, after it the lowest word overwritten is found
+// (the whole firmware's high-water mark, replayer included, is StackUsed)
+constexpr std::uint32_t kCoreStackWindow = 4096;  // bytes, far more than the core needs
+std::uint32_t g_call_sp = 0;
+std::uint32_t g_core_stack = 0;  // the deepest a tick went below g_call_sp
+
+void Before(void*) {
+  std::uint32_t sp;
+  asm volatile("mov %0, sp" : "=r"(sp));
+  g_call_sp = sp;
+  // (volatile: a loop the compiler made a memset call would paint over that call's own frame)
+  auto* p = reinterpret_cast<volatile std::uint32_t*>(sp - kCoreStackWindow);
+  for (; reinterpret_cast<std::uintptr_t>(p) < sp; ++p) *p = port::kStackPaint;
+  g_costs.start = Now();
+}
 void After(void*, std::uint32_t, bool decided) {
   const std::uint32_t end = Now();
+  {
+    const auto* p = reinterpret_cast<const volatile std::uint32_t*>(g_call_sp - kCoreStackWindow);
+    while (reinterpret_cast<std::uintptr_t>(p) < g_call_sp && *p == port::kStackPaint) ++p;
+    const auto used = static_cast<std::uint32_t>(g_call_sp - reinterpret_cast<std::uintptr_t>(p));
+    if (used > g_core_stack) g_core_stack = used;
+  }
   std::uint32_t n = end - g_costs.start;
   n = n > g_costs.overhead ? n - g_costs.overhead : 0;
   if (n > g_costs.worst_tick) g_costs.worst_tick = n;
@@ -118,7 +139,11 @@ int main() {
   hooks.after = After;
   PaintStack();
   const trace::ReplayResult r = trace::Replay(source, g_arena, sizeof g_arena, hooks);
-  const std::uint32_t stack = StackUsed();
+  // (Before repaints the window under the call: the deepest of the whole run is the deeper of
+  // what is left overwritten now and the core's deepest below the call)
+  const std::uint32_t at_call =
+      static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&_estack) - g_call_sp) + g_core_stack;
+  const std::uint32_t stack = StackUsed() > at_call ? StackUsed() : at_call;
   Line("UAVs", r.uavs);
   Line("planning maps", r.maps);
   Line("ticks", static_cast<unsigned long>(r.tick));
@@ -131,6 +156,7 @@ int main() {
   Line("timer read overhead", g_costs.overhead);
   Line("timer counts for 2000 instructions", loop_counts);
   Line("stack used (bytes)", stack);
+  Line("stack used by the core (bytes)", g_core_stack);
   Line("sizeof(ControllerState)", sizeof(core::ControllerState));
   switch (r.status) {
     case trace::ReplayStatus::kIdentical: Write("replay: identical\n"); return 0;
