@@ -102,7 +102,7 @@ if [ "$target_digest" != "$host_digest" ]; then
 fi
 echo "firmware: the host flies the same outputs (digest ${host_digest#smoke:   digest of the outputs })"
 
-# shipped scenarios' traces (triflock run --trace, docs/onboard.md) replayed on the target: every
+# every shipped scenario's trace (triflock run --trace, docs/onboard.md) replayed on the target: every
 # tick's outputs and state after bit for bit the host's; TIM2 counts the instructions of each
 # decision (-icount shift=0: one count a guest instruction). Twice: the MinSizeRel build above, with
 # the core's assertions on, and a Release build (-O2, assertions off), the one a flight would fly,
@@ -116,11 +116,12 @@ release=build-fw-release
 cmake -S ports/stm32f405 -B "$release" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
 cmake --build "$release" -j "$(nproc)" --target replay >/dev/null
-for name in paper-five-uavs double-cup sealed-goal lossy-radio; do
+for scenario in scenarios/*.yaml; do
+  name=$(basename "$scenario" .yaml)
   dir=$build/replay/$name
   mkdir -p "$dir"
   status=0
-  "$triflock" run "scenarios/$name.yaml" -o "$dir/run" -q --trace "$dir/trace.bin" || status=$?
+  "$triflock" run "$scenario" -o "$dir/run" -q --trace "$dir/trace.bin" || status=$?
   if [ "$status" -ge 2 ]; then
     echo "firmware: triflock run --trace failed on $name (exit status $status)" >&2
     exit 1

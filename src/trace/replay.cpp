@@ -57,6 +57,8 @@ class Arena {
     used_ = at + count * sizeof(T);
     return p;
   }
+  std::size_t Mark() const { return used_; }
+  void Reset(std::size_t mark) { used_ = mark; }  // gives back what was taken after Mark
 
  private:
   std::uint8_t* base_;
@@ -79,8 +81,6 @@ struct Uav {
   core::ControllerState state;
   core::ControllerWorkspace* workspace = nullptr;
   core::PlanMap* plan = nullptr;
-  std::uint8_t* state_expected = nullptr;      // the last recorded state after
-  std::uint8_t* workspace_expected = nullptr;  // the last recorded workspace after
   std::uint64_t decisions = 0;
 };
 
@@ -101,21 +101,44 @@ ReplayResult Bad(const char* what) {
 }
 
 
+// Encoded, field by field, the same: two records of one struct.
+template <class T, class F>
+bool SameRecord(T& a, T& b, F visit) {
+  std::uint8_t ea[64], eb[64];
+  if (SizeOf([&](Sizer& sz) { visit(sz, a); }) > sizeof ea) return false;
+  Encoder x{ea};
+  visit(x, a);
+  Encoder y{eb};
+  visit(y, b);
+  return x.at == y.at && std::memcmp(ea, eb, x.at) == 0;
+}
+
 // One array a UAV's parameters point to: a presence byte, then `count`
-// records; *out is the array, or null when the trace has none.
+// records; *out is the array, or null when the trace has none. An array equal
+// to the previous UAV's (`previous`, `previous_count`: every UAV of a team
+// holds the team's links and slots) is that one, so a 63-UAV team needs one copy.
 enum class ArrayRead : std::uint8_t { kOk, kBad, kNoMemory };
 template <class T, class F>
-ArrayRead ReadArray(Reader& in, Arena& arena, std::uint8_t* scratch, std::int32_t count, F visit, const T** out) {
+ArrayRead ReadArray(Reader& in, Arena& arena, std::uint8_t* scratch, std::int32_t count, F visit, const T** out,
+                    const T* previous, std::int32_t previous_count) {
   *out = nullptr;
   std::uint8_t present = 0;
   if (!in.Value(&present) || (present && count < 0)) return ArrayRead::kBad;
   if (!present) return ArrayRead::kOk;
+  const std::size_t mark = arena.Mark();
   T* items = arena.Take<T>(static_cast<std::size_t>(count));
   if (!items) return ArrayRead::kNoMemory;
   for (std::int32_t k = 0; k < count; ++k) {
     if (!ReadRecord(in, scratch, kScratch, items[k], visit)) return ArrayRead::kBad;
   }
-  *out = items;
+  bool same = previous != nullptr && previous_count == count;
+  for (std::int32_t k = 0; same && k < count; ++k) same = SameRecord(items[k], const_cast<T&>(previous[k]), visit);
+  if (same) {
+    arena.Reset(mark);
+    *out = previous;
+  } else {
+    *out = items;
+  }
   return ArrayRead::kOk;
 }
 
@@ -156,10 +179,14 @@ ReplayResult Replay(const Source& source, std::uint8_t* arena_base, std::size_t 
     const core::Vec3* waypoints = nullptr;
     const core::FormationLink* links = nullptr;
     const core::Vec3* slots = nullptr;
+    const core::ControllerParams* before = i > 0 ? &uavs[i - 1].params : nullptr;
     const ArrayRead reads[3] = {
-        ReadArray(in, arena, scratch, u.params.waypoint_count, visit_vec3, &waypoints),
-        ReadArray(in, arena, scratch, u.params.count, visit_link, &links),
-        ReadArray(in, arena, scratch, u.params.count, visit_vec3, &slots),
+        ReadArray(in, arena, scratch, u.params.waypoint_count, visit_vec3, &waypoints,
+                  before ? before->waypoints : nullptr, before ? before->waypoint_count : 0),
+        ReadArray(in, arena, scratch, u.params.count, visit_link, &links, before ? before->links : nullptr,
+                  before ? before->count : 0),
+        ReadArray(in, arena, scratch, u.params.count, visit_vec3, &slots, before ? before->team_slots : nullptr,
+                  before ? before->count : 0),
     };
     constexpr const char* kArrays[3] = {"waypoints", "links", "team_slots"};
     for (int k = 0; k < 3; ++k) {
@@ -170,16 +197,9 @@ ReplayResult Replay(const Source& source, std::uint8_t* arena_base, std::size_t 
     u.params.links = links;
     u.params.team_slots = slots;
     if (!ReadRecord(in, scratch, kScratch, u.state, visit_state)) return Bad("initial state");
-    u.state_expected = arena.Take<std::uint8_t>(state_bytes);
-    if (!u.state_expected) return NoMemory();
-    Encoder e{u.state_expected};
-    VisitState(e, u.state);
     if (map_words > 0) {
       u.workspace = arena.Take<core::ControllerWorkspace>(1);
-      u.workspace_expected = arena.Take<std::uint8_t>(workspace_bytes);
-      if (!u.workspace || !u.workspace_expected) return NoMemory();
-      Encoder w{u.workspace_expected};
-      VisitWorkspace(w, *u.workspace);
+      if (!u.workspace) return NoMemory();
     }
     u.params.workspace = u.workspace;
   }
@@ -188,6 +208,12 @@ ReplayResult Replay(const Source& source, std::uint8_t* arena_base, std::size_t 
     core::ControllerOutput o;
     VisitOutput(s, o);
   });
+  // a state or workspace after "as this UAV's last record" is the one it had
+  // before its tick (every earlier tick was identical): encoded here first
+  std::uint8_t* last_state = arena.Take<std::uint8_t>(state_bytes);
+  std::uint8_t* last_workspace = arena.Take<std::uint8_t>(workspace_bytes);
+  std::uint8_t* record = arena.Take<std::uint8_t>(workspace_bytes > state_bytes ? workspace_bytes : state_bytes);
+  if (!last_state || !last_workspace || !record) return NoMemory();
   const auto visit_input = [](auto& v, core::ControllerInput& x) { VisitInput(v, x); };
   const auto visit_message = [](auto& v, core::Message& m) { VisitMessage(v, m); };
   const auto visit_beacon = [](auto& v, core::Beacon& b) { VisitBeacon(v, b); };
@@ -208,6 +234,14 @@ ReplayResult Replay(const Source& source, std::uint8_t* arena_base, std::size_t 
     std::uint8_t flags = 0;
     if (!in.Value(&id) || id >= count || !in.Value(&flags)) return Bad("tick");
     Uav& u = uavs[id];
+    {
+      Encoder es{last_state};
+      VisitState(es, u.state);
+      if (u.workspace) {
+        Encoder ew{last_workspace};
+        VisitWorkspace(ew, *u.workspace);
+      }
+    }
     if (flags & kFlagMapHandedOver) {  // as the simulator does on the controller's first need
       if (!u.workspace || u.plan) return Bad("map hand-over");
       u.plan = arena.Take<core::PlanMap>(1);
@@ -250,16 +284,16 @@ ReplayResult Replay(const Source& source, std::uint8_t* arena_base, std::size_t 
     if (co.mismatch) return mismatch(co.mismatch);
     std::uint8_t present = 0;
     if (!in.Value(&present)) return Bad("state");
-    if (present && !in.Read(u.state_expected, state_bytes)) return Bad("state");
-    Comparer cs{u.state_expected};
+    if (present && !in.Read(record, state_bytes)) return Bad("state");
+    Comparer cs{present ? record : last_state};
     VisitState(cs, u.state);
     if (cs.mismatch) return mismatch(cs.mismatch);
     if (u.workspace) {
       if (!in.Value(&present)) return Bad("workspace");
       // (the map's header is there once the map is: the record's size follows it)
       const std::size_t n = u.plan ? workspace_bytes : SizeOf([&](Sizer& s) { VisitWorkspace(s, *u.workspace); });
-      if (present && !in.Read(u.workspace_expected, n)) return Bad("workspace");
-      Comparer cw{u.workspace_expected};
+      if (present && !in.Read(record, n)) return Bad("workspace");
+      Comparer cw{present ? record : last_workspace};
       VisitWorkspace(cw, *u.workspace);
       if (cw.mismatch) return mismatch(cw.mismatch);
     }
