@@ -132,15 +132,17 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
   Trail* t = &params.workspace->trail;
   if (t->count < 2 || (t->cursor < 0 && t->retraced)) return false;
   const Vec3 newest = TrailPoint(*t, t->count - 1);
+  const bool near_leader = WithinSpacing(params, at, newest);
+  // (before the greedy move, which costs more: a follower flying in its slot
+  // decides here every time)
+  if (t->cursor < 0 && (near_leader || WithinSpacing(params, at, slot))) return false;
   Dir best = Dir::kFront;
   Dir best_any = Dir::kFront;
   bool any = false;
   const bool free_to_slot = GreedyMove(params, plane, s, at, slot, &best, &any, &best_any) || !any;
-  const bool near_leader = WithinSpacing(params, at, newest);
   if (t->cursor < 0) {
     // the way to the slot has just been blocked (the slot rules would start a
     // maneuver; one under way is left to finish) away from the leader's last places
-    if (near_leader || WithinSpacing(params, at, slot)) return false;
     if (free_to_slot && state->maneuver == Maneuver::kNone) return false;
     const std::int16_t from = Engage(*t, s, at);
     // the trail has moved on beyond this UAV (the ring forgot where it passed
