@@ -42,8 +42,9 @@ file(GLOB TRIFLOCK_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(triflock_core STATIC ${TRIFLOCK_CORE_SOURCES})
 target_include_directories(triflock_core PUBLIC include)
 # -ffp-contract=off: no fused multiply-adds, on a host with FMA as on the target (docs/onboard.md)
-# -fsingle-precision-constant -Wdouble-promotion: the core computes in float, no literal or
-# promotion brings in double (docs/onboard.md)
+# the decision path's literals are written as floats (0.5f); -Wdouble-promotion warns of any
+# promotion to double, and GCC's -fsingle-precision-constant makes a literal written without
+# its f a float too (clang, which builds the fuzzer, has no such flag) (docs/architecture.md)
 target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno
                        -ffp-contract=off)
 # the decision path (all but the set-up: formation.cpp's slot offsets and rules.cpp's parameters,
@@ -51,7 +52,7 @@ target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exception
 set(TRIFLOCK_DECISION_SOURCES ${TRIFLOCK_CORE_SOURCES})
 list(FILTER TRIFLOCK_DECISION_SOURCES EXCLUDE REGEX "/(formation|rules)\\.cpp$")
 set_source_files_properties(${TRIFLOCK_DECISION_SOURCES} PROPERTIES COMPILE_OPTIONS
-                            "-fsingle-precision-constant;-Wdouble-promotion")
+                            "$<$<CXX_COMPILER_ID:GNU>:-fsingle-precision-constant>;-Wdouble-promotion")
 
 # --- controller traces' replayer: freestanding like the core (ports/stm32f405 builds it too)
 file(GLOB TRIFLOCK_TRACE_SOURCES CONFIGURE_DEPENDS src/trace/*.cpp)

@@ -27,7 +27,7 @@ Real SpeedFor(const ControllerParams& params, const ControllerState& state) {
 // (docs/algorithm.md §7).
 void UpdateLayer(const ControllerParams& params, ControllerState* state, Phase phase, const Perception& s) {
   state->in_narrow = phase == Phase::kXY && Active(s, Dir::kLeft) && Active(s, Dir::kRight);
-  if (params.layer_offset_m != 0.0 && !state->dissolved) {
+  if (params.layer_offset_m != 0.0f && !state->dissolved) {
     if (state->in_narrow) {
       state->layered = true;
       state->narrow_exit = 0;
@@ -120,8 +120,8 @@ Real BeaconDistance2(Vec3 p, const Beacon& b) {
   const Vec3 ab = b.target.ToVec3() - a;
   const Vec3 ap = p - a;
   const Real len2 = Dot(ab, ab);
-  Real t = len2 > kEps ? Dot(ap, ab) / len2 : 0.0;
-  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  Real t = len2 > kEps ? Dot(ap, ab) / len2 : 0.0f;
+  t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
   const Vec3 d = ap - t * ab;
   return Dot(d, d);
 }
@@ -131,7 +131,7 @@ Real BeaconDistance2(Vec3 p, const Beacon& b) {
 // than this UAV is now (moving away is always allowed).
 bool BeaconBlocks(const ControllerParams& params, const ControllerInput& input, Vec3 from, Vec3 to) {
   const Real sep2 = params.separation_m * params.separation_m;
-  const Vec3 mid = 0.5 * (from + to);
+  const Vec3 mid = 0.5f * (from + to);
   for (std::int32_t k = 0; k < input.beacon_count; ++k) {
     const Beacon& b = input.beacons[k];
     if (static_cast<std::int32_t>(b.sender) == params.id) continue;
@@ -169,7 +169,7 @@ void InFlightReflex(const ControllerParams& params, ControllerState* state, cons
   }
   // a neighbour's beacon says it flies into the way of this move
   const bool sensed = abort;
-  if (!abort && travel >= 0 && !state->returning && input.beacon_count > 0 && params.separation_m > 0.0) {
+  if (!abort && travel >= 0 && !state->returning && input.beacon_count > 0 && params.separation_m > 0.0f) {
     abort = BeaconBlocks(params, input, input.position, state->target);
   }
   if (abort) {
@@ -204,7 +204,7 @@ namespace {
 // a lattice coordinate in whole steps, wrapped to 16 bits
 std::int16_t Steps(Real v, Real step) {
   const Real u = v / step;
-  const auto i = static_cast<std::int64_t>(u + (u >= 0.0 ? 0.5 : -0.5));
+  const auto i = static_cast<std::int64_t>(u + (u >= 0.0f ? 0.5f : -0.5f));
   return static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint64_t>(i) & 0xFFFFu));
 }
 
@@ -338,7 +338,7 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
       --ws->reflex.decisions;
     }
     if (places) BlockReflexPlaces(ws->reflex, place, input.time_s, &p);
-    if (input.beacon_count > 0 && params.separation_m > 0.0) {
+    if (input.beacon_count > 0 && params.separation_m > 0.0f) {
       for (int d = 0; d < kDirCount; ++d) {
         const Vec3 to = state->target + params.step_m * UnitOf(static_cast<Dir>(d));
         if (BeaconBlocks(params, input, state->target, to)) p.blocked[d] = true;

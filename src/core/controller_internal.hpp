@@ -68,7 +68,7 @@ struct Perception {
 // A reading is active when it is a number within range (a NaN is not: a
 // faulty reading degrades to "nothing"; ControllerStep counts it).
 inline bool ActiveReading(const ControllerParams& params, Real r) {
-  return r >= 0.0 && r <= params.sensor_range_m;
+  return r >= 0.0f && r <= params.sensor_range_m;
 }
 
 inline Perception Perceive(const ControllerParams& params, const SensorReadings& sensors) {
@@ -154,8 +154,8 @@ inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state,
   // goes on to the lattice x nearest the goal's (the YZ search holds x), the
   // YZ search to the nearest lattice (y, z), unless the way there is blocked.
   // So a follower sits exactly on its slot and errors do not add up a tree.
-  const Real half_step = 0.5 * params.step_m;
-  const bool x_settled = Abs(dx) <= half_step + kEps || Blocked(s, DirOf(0, dx > 0.0));
+  const Real half_step = 0.5f * params.step_m;
+  const bool x_settled = Abs(dx) <= half_step + kEps || Blocked(s, DirOf(0, dx > 0.0f));
   auto done_in = [&](Phase ph, Real dist2) {
     if (dist2 > acc2) return false;
     if (ph == Phase::kXY) return x_settled;
@@ -327,17 +327,17 @@ void Repair(const ControllerParams& params, ControllerState* state, Real now);
 
 // ---------------------------------------------------------------- trail
 // The leader's trail (trail.cpp, docs/algorithm.md §12), in the UAV's ControllerWorkspace.
-inline constexpr Real kTrailSpacingM = 0.5;  // a position closer than this to the newest is not recorded
+inline constexpr Real kTrailSpacingM = 0.5f;  // a position closer than this to the newest is not recorded
 // a position closer than this to an older one cuts the loop between them; below
 // the 0.4 m two positions on either side of the thinnest wall are apart (0.1 m
 // plus the 0.15 m keep-out each side), so the cut never crosses a wall
-inline constexpr Real kTrailLoopM = 0.3;
+inline constexpr Real kTrailLoopM = 0.3f;
 inline constexpr std::int16_t kTrailWait = 40;  // decisions to reach the next position before the slot rules take over
-inline constexpr Real kTrailReachSpacings = 2.0;  // a trail whose nearest position is farther (in I_d) is lost
+inline constexpr Real kTrailReachSpacings = 2.0f;  // a trail whose nearest position is farther (in I_d) is lost
 // decisions a move the in-flight reflex turned back stays blocked (planning memory)
 inline constexpr std::int16_t kReflexMemory = 25;
 // seconds a move turned back stays blocked at the place it was turned back
-inline constexpr Real kReflexPlaceS = 60.0;
+inline constexpr Real kReflexPlaceS = 60.0f;
 
 Vec3 TrailPoint(const Trail& t, int k);
 void TrailClear(Trail* t);
@@ -353,8 +353,8 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
 inline constexpr std::int32_t kMapStall = 50;        // decisions without progress before the map takes over
 inline constexpr std::int16_t kMapNoBest = 200;      // ... or decisions without flying nearer than ever
 inline constexpr float kMapProgressM = 0.05f;        // m, nearer than ever by at least this
-inline constexpr Real kMapCellM = 0.5;              // m, a cell's side (rounded to whole lattice steps)
-inline constexpr Real kMapWindowM = 4.0;            // m, margin of a window round the UAV and its goal
+inline constexpr Real kMapCellM = 0.5f;              // m, a cell's side (rounded to whole lattice steps)
+inline constexpr Real kMapWindowM = 4.0f;            // m, margin of a window round the UAV and its goal
 inline constexpr int kMapBudget = 64;                // cells expanded a decision
 inline constexpr std::int16_t kMapRest = 300;         // decisions to the reactive rules after the map gave up
 inline constexpr std::int16_t kMapRestNever = 32000;  // ... when no grid fits the workspace
@@ -365,11 +365,11 @@ inline constexpr std::int16_t kMapHold = 25;          // decisions to wait for a
 // while more than half a step of it is left); false when none (the trail and
 // the map fly to points this way).
 inline bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
-  Real longest = 0.5 * params.step_m + kEps;
+  Real longest = 0.5f * params.step_m + kEps;
   bool found = false;
   for (int axis = 0; axis < 3; ++axis) {
     const Real left = to[axis] - at[axis];
-    const Dir d = DirOf(axis, left > 0.0);
+    const Dir d = DirOf(axis, left > 0.0f);
     if (Abs(left) > longest && !Blocked(s, d)) {
       longest = Abs(left);
       *dir = d;

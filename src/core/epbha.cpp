@@ -31,9 +31,9 @@ Dir Rotate(const Plane& plane, Dir d, int turns) { return Cyclic(plane, CyclicIn
 
 std::int16_t StepsFor(Real distance_m, Real step_m) {
   // the ceiling of x in [0, 1000], without libm on the decision path (docs/onboard.md)
-  const Real x = distance_m / step_m - 1e-6;
-  if (!(x > 0.0)) return 0;
-  if (x >= 1000.0) return 1000;
+  const Real x = distance_m / step_m - 1e-6f;
+  if (!(x > 0.0f)) return 0;
+  if (x >= 1000.0f) return 1000;
   auto n = static_cast<std::int16_t>(x);  // x > 0: truncation is the floor
   if (static_cast<Real>(n) < x) ++n;
   return n;
@@ -69,7 +69,7 @@ Decision FollowStep(const ControllerParams& params, ControllerState* state, cons
   const Mode mode = state->maneuver_mode;
   // how far to go on past a corner before turning round it: the clearance
   // plus half a step beyond where the cone lost the corner
-  const std::int16_t corner = StepsFor(params.clearance_m + 0.5 * params.step_m, params.step_m);
+  const std::int16_t corner = StepsFor(params.clearance_m + 0.5f * params.step_m, params.step_m);
   const Dir h = state->heading;
   const bool ahead_free = !Blocked(s, h);
   // after turning round a corner, how far to go looking for the obstacle's
@@ -210,7 +210,7 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
   const Dir d = state->heading;
   if (!Blocked(s, d) || AxisOf(d) == plane.n) return false;
   const int axis = AxisOf(d);
-  const Real face = SignOf(d) > 0.0 ? params.arena_max[axis] : params.arena_min[axis];
+  const Real face = SignOf(d) > 0.0f ? params.arena_max[axis] : params.arena_min[axis];
   if (Abs(face - at[axis]) > params.block_distance_m + params.step_m) return false;
   LayerSearch& layers = params.workspace->layers;
   const std::int32_t goal = state->dissolved ? -2 : state->waypoint;
@@ -263,7 +263,7 @@ ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* sta
       return {false, Hover(Mode::kWait)};
     }
     const Vec3 away = at - state->hit_point;
-    if (Dot(away, away) > 16.0 * params.spacing_m * params.spacing_m) {
+    if (Dot(away, away) > 16.0f * params.spacing_m * params.spacing_m) {
       ResetManeuver(state);
       state->best_cost = cost;
       state->stall = 0;
@@ -276,7 +276,7 @@ ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* sta
   // or along the arena's faces); it turns and tries the other way, once
   if (is_slot && state->dissolved && !state->loop_flipped) {
     const Vec3 away = at - state->hit_point;
-    if (Dot(away, away) > 64.0 * params.spacing_m * params.spacing_m) TurnRound(state);
+    if (Dot(away, away) > 64.0f * params.spacing_m * params.spacing_m) TurnRound(state);
   }
   // a closed loop without getting closer (Brent's cycle detection, O(1)
   // memory): the obstacle has been circled, or it moves with us (another
@@ -336,10 +336,10 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   Real lateral = goal[axis] - at[axis];
   if (!LeadsTeam(*state) && state->has_leader_position) {
     const Real to_leader = state->leader_position.ToVec3()[axis] - at[axis];
-    if (Abs(to_leader) >= params.step_m * 0.5) lateral = to_leader;
+    if (Abs(to_leader) >= params.step_m * 0.5f) lateral = to_leader;
   }
   Dir first = DirOf(axis, true);
-  if (lateral < -params.step_m * 0.5) first = DirOf(axis, false);
+  if (lateral < -params.step_m * 0.5f) first = DirOf(axis, false);
   Dir heading = first;
   if (Blocked(s, heading)) heading = Opposite(first);
   state->maneuver = Maneuver::kFollow;
@@ -356,7 +356,7 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
   state->pre_turn = 0;
   // a leader side-steps at least half the spacing so its followers clear too
   const bool leads = (LeadsTeam(*state) || params.relays) && !state->dissolved;
-  state->commit = leads ? StepsFor(params.spacing_m * 0.5, params.step_m) : 0;
+  state->commit = leads ? StepsFor(params.spacing_m * 0.5f, params.step_m) : 0;
   if (Blocked(s, heading)) {
     // boxed in on both sides: back away along the blocked direction's opposite
     const Dir back = Opposite(blocked);
@@ -409,7 +409,7 @@ Decision StartManeuver(const ControllerParams& params, ControllerState* state, c
       state->climb_min_z = s.active[top] ? at.z + s.reading[top] + params.block_distance_m : at.z;
       // the sideways part of the diagonal goes toward the goal's side
       const int axis = AxisOf(Rotate(plane, blocked, 1));
-      state->heading = DirOf(axis, goal[axis] - at[axis] >= 0.0);
+      state->heading = DirOf(axis, goal[axis] - at[axis] >= 0.0f);
       if (Blocked(s, state->heading)) state->heading = Opposite(state->heading);
       // the back-out's first step, as Plan would take it now that it runs
       // (only the settling of a dissolved follower comes first)

@@ -53,7 +53,7 @@ std::int32_t CellOf(const PlanMap& m, Vec3 p, bool clamp) {
   std::int32_t index[3];
   for (int a = 0; a < 3; ++a) {
     const Real u = (p[a] - static_cast<Real>(m.origin[a])) / CellM(m);
-    std::int32_t i = static_cast<std::int32_t>(u + (u >= 0.0 ? 0.5 : -0.5));
+    std::int32_t i = static_cast<std::int32_t>(u + (u >= 0.0f ? 0.5f : -0.5f));
     if (i < 0 || i >= m.n[a]) {
       if (!clamp) return -1;
       i = i < 0 ? 0 : m.n[a] - 1;
@@ -99,11 +99,11 @@ bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec
     const Real below = at[a] - lo[a];
     // whole cells from the UAV's coordinate down to lo (negative: it is below lo)
     Real f = below / c;
-    f = f >= 0.0 ? static_cast<Real>(static_cast<std::int64_t>(f + kEps))
-                 : -static_cast<Real>(static_cast<std::int64_t>(-f + 1.0 - kEps));
+    f = f >= 0.0f ? static_cast<Real>(static_cast<std::int64_t>(f + kEps))
+                 : -static_cast<Real>(static_cast<std::int64_t>(-f + 1.0f - kEps));
     const Real origin = at[a] - f * c;
     const Real span = (hi[a] - origin) / c;
-    if (span < 0.0 || span > 65534.0) return false;
+    if (span < 0.0f || span > 65534.0f) return false;
     const auto n = static_cast<std::uint32_t>(span + kEps) + 1u;
     m.origin[a] = static_cast<float>(origin);
     m.n[a] = static_cast<std::uint16_t>(n);
@@ -153,7 +153,7 @@ bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
   const Real face = params.clearance_m + params.step_m;
   const Vec3 lo = params.arena_min + Vec3{face, face, face};
   const Vec3 hi = params.arena_max - Vec3{face, face, face};
-  int k = static_cast<int>(kMapCellM / params.step_m + 0.5);
+  int k = static_cast<int>(kMapCellM / params.step_m + 0.5f);
   if (k < 1) k = 1;
   m.n[0] = m.n[1] = m.n[2] = 0;
   for (int whole = k; whole <= 2 * k; ++whole) {  // the whole arena, in cells up to twice as large
@@ -234,7 +234,7 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
       if (a != AxisOf(dir) && Abs(at[a] - centre[a]) > params.step_m + kEps) centred = false;
     }
     if (!centred) continue;
-    std::int32_t k = CellOf(m, at + (s.reading[d] + 0.5 * params.step_m) * UnitOf(dir), false);
+    std::int32_t k = CellOf(m, at + (s.reading[d] + 0.5f * params.step_m) * UnitOf(dir), false);
     if (k == static_cast<std::int32_t>(own)) k = Neighbour(m, own, dir);
     if (k < 0 || k == static_cast<std::int32_t>(goal) || Visited(m, static_cast<std::uint32_t>(k))) continue;
     if (!Marked(m, static_cast<std::uint32_t>(k)) && AxisOf(dir) != 2) Suspect(m, static_cast<std::uint32_t>(k));
@@ -364,7 +364,7 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
 
 bool OnCentre(const ControllerParams& params, Vec3 at, Vec3 p) {
   for (int a = 0; a < 3; ++a) {
-    if (Abs(p[a] - at[a]) > 0.5 * params.step_m + kEps) return false;
+    if (Abs(p[a] - at[a]) > 0.5f * params.step_m + kEps) return false;
   }
   return true;
 }
@@ -454,7 +454,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
   MarkReadings(params, m, s, at, own, goal_cell);
   // two cells nearer the goal than the reactive rules ever came, or in the
   // goal's cell: they fly on (a fine lattice passes gaps a cell closes)
-  if (own == goal_cell || static_cast<Real>(left_m) < static_cast<Real>(link.best_m) - 2.0 * CellM(m)) {
+  if (own == goal_cell || static_cast<Real>(left_m) < static_cast<Real>(link.best_m) - 2.0f * CellM(m)) {
     Disengage(state, link, 0, own == goal_cell && !may_prove);
     return false;
   }

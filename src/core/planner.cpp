@@ -21,8 +21,8 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
 
   // the held coordinate of the phase (altitude in XY, x in YZ), with the
   // passage layer of this UAV while it is inside a narrow passage
-  const Real held = plane.n == 2 ? state->hold_z + (state->layered ? params.layer_offset_m : 0.0) : state->hold_x;
-  const bool off_hold = Abs(at[plane.n] - held) >= params.step_m * 0.5;
+  const Real held = plane.n == 2 ? state->hold_z + (state->layered ? params.layer_offset_m : 0.0f) : state->hold_x;
+  const bool off_hold = Abs(at[plane.n] - held) >= params.step_m * 0.5f;
 
   if (MaySettle(*state, is_slot) && SettleAtSlot(params, state, at, goal)) return Hover(Mode::kDone);
 

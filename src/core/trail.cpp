@@ -9,7 +9,7 @@ namespace {
 
 std::int32_t RoundToUnits(Real metres) {
   const Real u = metres / kTrailUnitM;
-  return static_cast<std::int32_t>(u + (u >= 0.0 ? 0.5 : -0.5));
+  return static_cast<std::int32_t>(u + (u >= 0.0f ? 0.5f : -0.5f));
 }
 
 int Slot(const Trail& t, int k) {  // ring slot of the k-th position held (0 = oldest)
@@ -30,8 +30,8 @@ Real Distance2(Vec3 a, Vec3 b) {
 bool OnPoint(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 p) {
   for (int axis = 0; axis < 3; ++axis) {
     const Real left = p[axis] - at[axis];
-    if (Abs(left) <= 0.5 * params.step_m + kEps) continue;
-    if (Abs(left) < params.step_m + kEps && Blocked(s, DirOf(axis, left > 0.0))) continue;
+    if (Abs(left) <= 0.5f * params.step_m + kEps) continue;
+    if (Abs(left) < params.step_m + kEps && Blocked(s, DirOf(axis, left > 0.0f))) continue;
     return false;
   }
   return true;
@@ -49,7 +49,7 @@ std::int16_t Engage(const Trail& t, const Perception& s, Vec3 at) {
     for (int a = 1; a < 3; ++a) {
       if (Abs(d[a]) > Abs(d[axis])) axis = a;
     }
-    const Real score = Dot(d, d) + (Blocked(s, DirOf(axis, d[axis] > 0.0)) ? 1e6 : 0.0);
+    const Real score = Dot(d, d) + (Blocked(s, DirOf(axis, d[axis] > 0.0f)) ? 1e6f : 0.0f);
     if (score < best) {
       best = score;
       pick = static_cast<std::int16_t>(k);

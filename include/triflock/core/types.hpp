@@ -49,7 +49,7 @@ constexpr bool operator==(BasicVec3<T> a, BasicVec3<T> b) {
 }
 // the boundary between the simulator's world and the core: rounded to float, widened exactly
 constexpr Vec3 ToCore(Vec3d v) { return {static_cast<Real>(v.x), static_cast<Real>(v.y), static_cast<Real>(v.z)}; }
-constexpr Vec3d ToWorld(Vec3 v) { return {v.x, v.y, v.z}; }
+constexpr Vec3d ToWorld(Vec3 v) { return {static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z)}; }
 
 // The six sensor / move directions, in the fixed tie-break order of the planner.
 enum class Dir : std::uint8_t { kFront = 0, kBack = 1, kLeft = 2, kRight = 3, kTop = 4, kBottom = 5 };
