@@ -143,7 +143,8 @@ int main() {
   // what is left overwritten now and the core's deepest below the call)
   const std::uint32_t at_call =
       static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&_estack) - g_call_sp) + g_core_stack;
-  const std::uint32_t stack = StackUsed() > at_call ? StackUsed() : at_call;
+  const std::uint32_t left = StackUsed();
+  const std::uint32_t stack = left > at_call ? left : at_call;
   Line("UAVs", r.uavs);
   Line("planning maps", r.maps);
   Line("ticks", static_cast<unsigned long>(r.tick));

@@ -13,7 +13,7 @@ namespace {
 
 using core::Dir;
 
-constexpr double kDeg = core::kPi / 180.0;
+constexpr double kDeg = core::kPiD / 180.0;
 const double kHalf = 22.5 * kDeg;
 const double kTan = std::tan(kHalf);
 const double kSin = std::sin(kHalf);
@@ -237,8 +237,8 @@ TEST(ConeToSphere, SpherePartlyInsideTheConeReadsItsNearestPointInside) {
   const int n = 400;
   for (int i = 0; i <= n; ++i) {
     for (int j = 0; j < 2 * n; ++j) {
-      const double th = core::kPi * i / n;
-      const double ph = core::kPi * j / n;
+      const double th = core::kPiD * i / n;
+      const double ph = core::kPiD * j / n;
       const Vec3 q = c + r * Vec3{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
       if (q.x <= 0.0 || std::sqrt(q.y * q.y + q.z * q.z) > q.x * kTan) continue;
       best = std::min(best, std::sqrt(core::Dot(q, q)));

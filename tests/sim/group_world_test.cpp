@@ -285,7 +285,7 @@ TEST(SenseSphere, SameBitsAsTheSixConesOfConeToSphere) {
   // the shortcut's rejections never change a reading, at any relative position
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> coordinate(-0.7, 0.7);
-  const double half = 22.5 * core::kPi / 180.0;
+  const double half = 22.5 * core::kPiD / 180.0;
   const double cos_half = std::cos(half);
   const double sin_half = std::sin(half);
   for (int k = 0; k < 200000; ++k) {

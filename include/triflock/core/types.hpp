@@ -75,7 +75,7 @@ constexpr Real Abs(Real v) { return v < 0.0f ? -v : v; }
 constexpr Real Min(Real a, Real b) { return a < b ? a : b; }
 constexpr Real Max(Real a, Real b) { return a > b ? a : b; }
 
-inline constexpr Real kPi = 3.14159265358979323846f;
-inline constexpr double kPiD = 3.14159265358979323846;  // for the set-up and the simulator, in double
+// (the decision path needs no pi: only the set-up and the simulator, in double)
+inline constexpr double kPiD = 3.14159265358979323846;
 
 }  // namespace triflock::core
