@@ -117,23 +117,36 @@ inline void ResetManeuver(ControllerState* state) {
 // reports whether any move reduces the cost and the best one ignoring sensors.
 inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const Perception& s, Vec3 at,
                        Vec3 goal, Dir* best, bool* any_candidate, Dir* best_any) {
-  const Real here = PlaneCost(plane, at, goal);
+  // PlaneCost at each in-plane neighbour `at + step * UnitOf(d)`, term by term: a move
+  // adds +-step on one in-plane axis and +0 on the others, so only that axis's term
+  // changes (the same floats, bit for bit, as PlaneCost of the moved point; every
+  // decision runs this up to three times)
+  const Real ga = goal[plane.a], pa = at[plane.a];
+  const Real gb = goal[plane.b], pb = at[plane.b];
+  const Real ta = plane.wa * Abs(ga - pa);
+  const Real tb = plane.wb * Abs(gb - pb);
+  const Real here = ta + tb;
+  const Real step = params.step_m;
+  // the fixed tie order is the order of Dir: plane.a < plane.b, each axis + then -
+  TRIFLOCK_ASSERT(plane.a < plane.b);
+  const Real costs[4] = {plane.wa * Abs(ga - (pa + step)) + tb, plane.wa * Abs(ga - (pa + -step)) + tb,
+                         ta + plane.wb * Abs(gb - (pb + step)), ta + plane.wb * Abs(gb - (pb + -step))};
+  const int first[2] = {2 * plane.a, 2 * plane.b};
   Real best_free_cost = here - kEps;
   Real best_any_cost = here - kEps;
   bool found = false;
   *any_candidate = false;
-  for (int d = 0; d < kDirCount; ++d) {
-    const Dir dir = static_cast<Dir>(d);
-    if (!InPlane(plane, dir)) continue;
-    const Real cost = PlaneCost(plane, at + params.step_m * UnitOf(dir), goal);
+  for (int k = 0; k < 4; ++k) {
+    const int d = first[k >> 1] + (k & 1);
+    const Real cost = costs[k];
     if (cost < best_any_cost - kEps) {
       best_any_cost = cost;
-      *best_any = dir;
+      *best_any = static_cast<Dir>(d);
       *any_candidate = true;
     }
     if (!s.blocked[d] && cost < best_free_cost - kEps) {
       best_free_cost = cost;
-      *best = dir;
+      *best = static_cast<Dir>(d);
       found = true;
     }
   }
