@@ -13,8 +13,12 @@ std::int32_t RoundToUnits(Real metres) {
 }
 
 int Slot(const Trail& t, int k) {  // ring slot of the k-th position held (0 = oldest)
-  return (t.head + kTrailPoints - t.count + k) % kTrailPoints;
+  static_assert((kTrailPoints & (kTrailPoints - 1)) == 0, "the ring's size is a power of two");
+  return static_cast<int>((static_cast<unsigned>(t.head) + kTrailPoints - t.count + static_cast<unsigned>(k)) &
+                          (kTrailPoints - 1u));
 }
+
+bool Far(std::int32_t delta, std::int32_t reach) { return delta > reach || delta < -reach; }
 
 Real Manhattan(Vec3 a, Vec3 b) { return Abs(a.x - b.x) + Abs(a.y - b.y) + Abs(a.z - b.z); }
 
@@ -106,8 +110,14 @@ void TrailRecord(Trail* t, Vec3 p) {
     }
   }
   if (t->count > 0 && Distance2(TrailPoint(*t, t->count - 1), p) < kTrailSpacingM * kTrailSpacingM) return;
-  // a loop: the leader came back close to where it was; the path between is cut
+  // a loop: the leader came back close to where it was; the path between is cut.
+  // (A position more than kLoopReach units from q on an axis is farther than
+  // kTrailLoopM: q is p to half a unit, and the positions' rounding is far below
+  // a unit at arena scale. The integer test spares the metric one of most.)
+  constexpr std::int32_t kLoopReach = static_cast<std::int32_t>(kTrailLoopM / kTrailUnitM) + 2;
   for (int k = 0; k + 1 < t->count; ++k) {
+    const std::int16_t* at = t->point[Slot(*t, k)];
+    if (Far(at[0] - q[0], kLoopReach) || Far(at[1] - q[1], kLoopReach) || Far(at[2] - q[2], kLoopReach)) continue;
     if (Distance2(TrailPoint(*t, k), p) < kTrailLoopM * kTrailLoopM) {
       const int drop = t->count - (k + 1);
       t->head = static_cast<std::uint16_t>((t->head + kTrailPoints - drop) % kTrailPoints);
