@@ -51,8 +51,9 @@ for object in $(arm-none-eabi-ar t "$core"); do
     fail=1
   fi
   # ... and no double precision: the core computes in float on the FPU (libgcc's software doubles
-  # are __aeabi_d* and the conversions to and from double)
-  if bad=$(grep -E '^__aeabi_(d[a-z0-9]+|[a-z0-9]+2d)$' <<<"$calls"); then
+  # are __aeabi_d* and the conversions to and from double; its conversions between float and 64-bit
+  # integers are software routines too, which compute in double and soft float)
+  if bad=$(grep -E '^__aeabi_(d[a-z0-9]+|[a-z0-9]+2d|f2u?lz|u?l2f)$' <<<"$calls"); then
     echo "firmware: $object (the decision path) computes in double: $(tr '\n' ' ' <<<"$bad")" >&2
     fail=1
   fi
@@ -143,4 +144,21 @@ done
 arm-none-eabi-size "$build/replay.elf" "$release/replay.elf"
 echo "firmware: the core's objects, Release"
 arm-none-eabi-size -t "$release/libtriflock_core.a" | tail -1
+
+# what the core's flight path adds to a firmware's flash (ports/stm32f405/core_probe.cpp): the same
+# image with it and without, the library routines it pulls in included; at -Os without assertions (the
+# size a flight ships, build-fw-size), with them (build-fw) and at -O2 (Release)
+size=build-fw-size
+cmake -S ports/stm32f405 -B "$size" -DCMAKE_BUILD_TYPE=MinSizeRel -DTRIFLOCK_PORT_ASSERTS=OFF \
+  -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
+flash() { arm-none-eabi-size "$1" | awk 'NR == 2 { print $1 + $2 }'; }  # text + data: what flash holds
+for firmware in "$size" "$build" "$release"; do
+  cmake --build "$firmware" -j "$(nproc)" --target core_probe empty_probe >/dev/null
+  added=$(($(flash "$firmware/core_probe.elf") - $(flash "$firmware/empty_probe.elf")))
+  routines=$(arm-none-eabi-nm -S -t d "$firmware/core_probe.elf" |
+    awk '$3 ~ /^[tTwW]$/ && $4 !~ /^_ZN8triflock/ && $4 != "main" { s += $2 } END { print s + 0 }')
+  routines=$((routines - $(arm-none-eabi-nm -S -t d "$firmware/empty_probe.elf" |
+    awk '$3 ~ /^[tTwW]$/ && $4 !~ /^_ZN8triflock/ && $4 != "main" { s += $2 } END { print s + 0 }')))
+  echo "firmware: the core's flight path adds $added bytes of flash ($firmware; $routines of them library routines)"
+done
 echo "firmware: ok"

@@ -201,11 +201,16 @@ void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState*
 
 namespace {
 
-// a lattice coordinate in whole steps, wrapped to 16 bits
+// a lattice coordinate in whole steps, wrapped to 16 bits. (A 32-bit
+// conversion: a 64-bit one is a software routine on a 32-bit target, and
+// libgcc's computes in double. Beyond 2^31 steps, 10^8 m at a 5 cm step, and
+// for a NaN, the place is 0.)
 std::int16_t Steps(Real v, Real step) {
   const Real u = v / step;
-  const auto i = static_cast<std::int64_t>(u + (u >= 0.0f ? 0.5f : -0.5f));
-  return static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint64_t>(i) & 0xFFFFu));
+  const Real w = u + (u >= 0.0f ? 0.5f : -0.5f);
+  if (!(Abs(w) < 2147483648.0f)) return 0;
+  const auto i = static_cast<std::int32_t>(w);
+  return static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint32_t>(i) & 0xFFFFu));
 }
 
 bool SamePlace(const std::int16_t* place, const std::int16_t* at) {
@@ -306,7 +311,6 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     --state->hold_ticks;  // backing off after an aborted move
   } else if (at_target) {
     state->returning = false;
-    ControllerOutput decided = out;
     Perception p = Perceive(params, input.sensors);
     ControllerWorkspace* ws = params.workspace;
     // the place in lattice steps, only when a place is to be remembered or is held
@@ -344,8 +348,13 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
         if (BeaconBlocks(params, input, state->target, to)) p.blocked[d] = true;
       }
     }
-    Decide(params, state, input, p, goal_changed, &decided);
-    if (decided.send || !out.send) out = decided;
+    if (!out.send) {
+      Decide(params, state, input, p, goal_changed, &out);
+    } else {  // the first message stands unless the decision sends its own
+      ControllerOutput decided = out;
+      Decide(params, state, input, p, goal_changed, &decided);
+      if (decided.send) out = decided;
+    }
   } else {
     InFlightReflex(params, state, input);
   }

@@ -89,6 +89,11 @@ std::int32_t Neighbour(const PlanMap& m, std::uint32_t k, Dir d) {
   return -1;
 }
 
+// x rounded toward zero. (In 32 bits: a float of magnitude 2^24 or more is
+// whole already, and a 64-bit conversion is a software routine on a 32-bit
+// target, libgcc's computing in double.)
+Real Truncate(Real x) { return Abs(x) < 16777216.0f ? static_cast<Real>(static_cast<std::int32_t>(x)) : x; }
+
 // Lays the grid over [lo, hi] with cells of `k` lattice steps, its centres
 // on the UAV's lattice (so it can stand on them); false when it does not fit.
 bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec3 hi, int k) {
@@ -98,9 +103,8 @@ bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec
     if (hi[a] < lo[a]) return false;
     const Real below = at[a] - lo[a];
     // whole cells from the UAV's coordinate down to lo (negative: it is below lo)
-    Real f = below / c;
-    f = f >= 0.0f ? static_cast<Real>(static_cast<std::int64_t>(f + kEps))
-                 : -static_cast<Real>(static_cast<std::int64_t>(-f + 1.0f - kEps));
+    const Real f0 = below / c;
+    const Real f = f0 >= 0.0f ? Truncate(f0 + kEps) : -Truncate(-f0 + 1.0f - kEps);
     const Real origin = at[a] - f * c;
     const Real span = (hi[a] - origin) / c;
     if (span < 0.0f || span > 65534.0f) return false;

@@ -71,7 +71,9 @@ constexpr Vec3 UnitOf(Dir d) {
   return v;
 }
 
-constexpr Real Abs(Real v) { return v < 0.0f ? -v : v; }
+// (the FPU's absolute value, one instruction: `v < 0 ? -v : v` keeps the sign
+// of -0 and so compiles to a compare and a branch; no rule tells -0 from +0)
+constexpr Real Abs(Real v) { return __builtin_fabsf(v); }
 constexpr Real Min(Real a, Real b) { return a < b ? a : b; }
 constexpr Real Max(Real a, Real b) { return a > b ? a : b; }
 
