@@ -19,7 +19,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE MinSizeRel CACHE STRING "" FORCE)
 endif()
-add_compile_definitions($<$<NOT:$<CONFIG:Release>>:TRIFLOCK_ASSERTS>)
+# (TRIFLOCK_PORT_ASSERTS=OFF leaves them out of a MinSizeRel build too: the size a flight ships)
+option(TRIFLOCK_PORT_ASSERTS "the core's assertions in build types other than Release" ON)
+if(TRIFLOCK_PORT_ASSERTS)
+  add_compile_definitions($<$<NOT:$<CONFIG:Release>>:TRIFLOCK_ASSERTS>)
+endif()
 
 set(TRIFLOCK_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 set(TRIFLOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -55,3 +59,14 @@ target_compile_options(replay PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${TRIFLOCK_WARNI
 target_link_options(replay PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld -Wl,--print-memory-usage)
 set_target_properties(replay PROPERTIES SUFFIX .elf LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld
                       LINKER_LANGUAGE C)
+
+# --- the size probes (core_probe.cpp): the same firmware with the core's flight path and without
+foreach(probe core_probe empty_probe)
+  add_executable(${probe} core_probe.cpp semihosting.cpp startup.S)
+  target_link_libraries(${probe} PRIVATE triflock_core)
+  target_compile_options(${probe} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${TRIFLOCK_WARNINGS}>)
+  target_link_options(${probe} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld)
+  set_target_properties(${probe} PROPERTIES SUFFIX .elf LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stm32f405.ld
+                        LINKER_LANGUAGE C)
+endforeach()
+target_compile_definitions(core_probe PRIVATE TRIFLOCK_PROBE_CORE)
