@@ -25,6 +25,11 @@ if(TRIFLOCK_PORT_ASSERTS)
   add_compile_definitions($<$<NOT:$<CONFIG:Release>>:TRIFLOCK_ASSERTS>)
 endif()
 
+# TRIFLOCK_PORT_LTO=ON links with link-time optimisation: the core's files inlined into one
+# another (the size a flight ships: tools/firmware.sh's build-fw-size)
+option(TRIFLOCK_PORT_LTO "link-time optimisation" OFF)
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${TRIFLOCK_PORT_LTO})
+
 set(TRIFLOCK_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 set(TRIFLOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 

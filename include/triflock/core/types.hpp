@@ -2,7 +2,10 @@
 // directions and the named capacities. No heap, no exceptions, no I/O.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <new>
+#include <type_traits>
 
 #include "triflock/core/assert.hpp"
 
@@ -21,9 +24,33 @@ struct BasicVec3 {
   T y = 0;
   T z = 0;
 
-  constexpr T& operator[](int axis) { return axis == 0 ? x : (axis == 1 ? y : z); }
-  constexpr T operator[](int axis) const { return axis == 0 ? x : (axis == 1 ? y : z); }
+  // An axis chosen at run time. Built for size (-Os) it is an offset: the
+  // ternary's compares and branches at every use are 440 bytes of the core's
+  // flash; at -O2 the ternary's conditional selects are faster than storing a
+  // vector to index it (docs/firmware.md, "Sizes"). The same value either way.
+  // (std::launder of the member at that offset: x, y, z are laid out as an
+  // array, asserted below.)
+  constexpr T& operator[](int axis) {
+#if defined(__OPTIMIZE_SIZE__)
+    if (!std::is_constant_evaluated()) {
+      TRIFLOCK_ASSERT(axis >= 0 && axis < 3);
+      return *std::launder(reinterpret_cast<T*>(reinterpret_cast<unsigned char*>(this) + axis * sizeof(T)));
+    }
+#endif
+    return axis == 0 ? x : (axis == 1 ? y : z);
+  }
+  constexpr T operator[](int axis) const {
+#if defined(__OPTIMIZE_SIZE__)
+    if (!std::is_constant_evaluated()) {
+      TRIFLOCK_ASSERT(axis >= 0 && axis < 3);
+      return *std::launder(reinterpret_cast<const T*>(reinterpret_cast<const unsigned char*>(this) + axis * sizeof(T)));
+    }
+#endif
+    return axis == 0 ? x : (axis == 1 ? y : z);
+  }
 };
+static_assert(offsetof(BasicVec3<float>, y) == sizeof(float) && offsetof(BasicVec3<float>, z) == 2 * sizeof(float));
+static_assert(offsetof(BasicVec3<double>, y) == sizeof(double) && offsetof(BasicVec3<double>, z) == 2 * sizeof(double));
 using Vec3 = BasicVec3<Real>;
 using Vec3d = BasicVec3<double>;
 
