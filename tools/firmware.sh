@@ -117,6 +117,11 @@ release=build-fw-release
 cmake -S ports/stm32f405 -B "$release" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
 cmake --build "$release" -j "$(nproc)" --target replay >/dev/null
+# ... and a third, the size a flight ships: -Os, no assertions, link-time optimisation
+size=build-fw-size
+cmake -S ports/stm32f405 -B "$size" -DCMAKE_BUILD_TYPE=MinSizeRel -DTRIFLOCK_PORT_ASSERTS=OFF -DTRIFLOCK_PORT_LTO=ON \
+  -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
+cmake --build "$size" -j "$(nproc)" --target replay >/dev/null
 for scenario in scenarios/*.yaml; do
   name=$(basename "$scenario" .yaml)
   dir=$build/replay/$name
@@ -127,9 +132,10 @@ for scenario in scenarios/*.yaml; do
     echo "firmware: triflock run --trace failed on $name (exit status $status)" >&2
     exit 1
   fi
-  for firmware in "$build" "$release"; do
+  for firmware in "$build" "$release" "$size"; do
     label="replay $name"
     [ "$firmware" = "$release" ] && label="replay $name (Release)"
+    [ "$firmware" = "$size" ] && label="replay $name (MinSizeRel, LTO)"
     status=0
     (cd "$dir" && timeout 300 qemu-system-arm -M netduinoplus2 -nographic -icount shift=0 \
       -semihosting-config enable=on,target=native -kernel "$OLDPWD/$firmware/replay.elf" </dev/null >replay.log 2>&1) ||
@@ -141,16 +147,14 @@ for scenario in scenarios/*.yaml; do
     fi
   done
 done
-arm-none-eabi-size "$build/replay.elf" "$release/replay.elf"
+arm-none-eabi-size "$build/replay.elf" "$release/replay.elf" "$size/replay.elf"
 echo "firmware: the core's objects, Release"
 arm-none-eabi-size -t "$release/libtriflock_core.a" | tail -1
 
 # what the core's flight path adds to a firmware's flash (ports/stm32f405/core_probe.cpp): the same
 # image with it and without, the library routines it pulls in included; at -Os without assertions (the
-# size a flight ships, build-fw-size), with them (build-fw) and at -O2 (Release)
-size=build-fw-size
-cmake -S ports/stm32f405 -B "$size" -DCMAKE_BUILD_TYPE=MinSizeRel -DTRIFLOCK_PORT_ASSERTS=OFF \
-  -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
+# size a flight ships, with link-time optimisation: build-fw-size), with them (build-fw) and at -O2
+# (Release)
 flash() { arm-none-eabi-size "$1" | awk 'NR == 2 { print $1 + $2 }'; }  # text + data: what flash holds
 for firmware in "$size" "$build" "$release"; do
   cmake --build "$firmware" -j "$(nproc)" --target core_probe empty_probe >/dev/null
