@@ -16,6 +16,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -229,6 +230,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024));
   bench_cmd->add_option("--pillar-size", bench.pillar_size_m, "pillar side in m (default: 5% of the swarm's square)")
       ->check(CLI::NonNegativeNumber);
+  bench_cmd
+      ->add_option("--swarm-metrics", bench.swarm_metrics,
+                   "on | off | compare: fly with the swarm metrics, without, or both interleaved (default on)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, triflock::io::SwarmMetricsMode>{
+          {"on", triflock::io::SwarmMetricsMode::kOn},
+          {"off", triflock::io::SwarmMetricsMode::kOff},
+          {"compare", triflock::io::SwarmMetricsMode::kCompare}}));
+  bench_cmd->add_option("--rounds", bench.rounds, "compare: interleaved rounds the steps are split into (default 5)")
+      ->check(CLI::PositiveNumber);
 
   std::string plot_dir;
   auto* plot_cmd = app.add_subcommand("plot", "draw PNG and SVG figures of a run folder with gnuplot");

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -187,13 +189,66 @@ int RunBench(const BenchOptions& o, std::ostream& out) {
     return sim::BuildGroupWorld(def.base, def.groups);
   }();
   sim::Simulation simulation(world, o.threads);
+  simulation.set_swarm_metrics(o.swarm_metrics != SwarmMetricsMode::kOff);
+  // compare: a second flight of the same world without the swarm metrics (the
+  // flights are the same: the metrics only watch)
+  std::unique_ptr<sim::Simulation> without;
+  if (o.swarm_metrics == SwarmMetricsMode::kCompare) {
+    without = std::make_unique<sim::Simulation>(world, o.threads);
+    without->set_swarm_metrics(false);
+  }
   const double build = std::chrono::duration<double>(Clock::now() - build_start).count();
   for (std::int64_t s = 0; s < o.warmup && !simulation.Finished(); ++s) simulation.Step();  // untimed
+  if (without) {
+    for (std::int64_t s = 0; s < o.warmup && !without->Finished(); ++s) without->Step();
+  }
   const sim::PhaseSeconds before = simulation.phase_seconds();
   const std::int64_t first = simulation.step();
-  const auto start = Clock::now();
-  for (std::int64_t s = 0; s < o.steps && !simulation.Finished(); ++s) simulation.Step();
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  // flies `steps` steps of `sim`; its wall time
+  auto fly = [](sim::Simulation& sim, std::int64_t steps) {
+    const auto t0 = Clock::now();
+    for (std::int64_t s = 0; s < steps && !sim.Finished(); ++s) sim.Step();
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  double wall = 0.0;
+  nlohmann::ordered_json cost;
+  if (!without) {
+    wall = fly(simulation, o.steps);
+  } else {
+    // rounds of the same steps on both, the order alternating (a drift of the
+    // machine's speed falls on both alike); medians of the rounds
+    const std::int64_t rounds = std::max<std::int64_t>(1, std::min(o.rounds, o.steps));
+    std::vector<double> on_ns, off_ns, ratio;
+    std::int64_t done = 0;
+    for (std::int64_t r = 0; r < rounds; ++r) {
+      const std::int64_t steps = o.steps * (r + 1) / rounds - done;
+      done += steps;
+      const double uav_steps = static_cast<double>(world.count) * static_cast<double>(steps);
+      double on = 0.0, off = 0.0;
+      if (r % 2 == 0) {
+        on = fly(simulation, steps);
+        off = fly(*without, steps);
+      } else {
+        off = fly(*without, steps);
+        on = fly(simulation, steps);
+      }
+      wall += on;
+      on_ns.push_back(on * 1e9 / uav_steps);
+      off_ns.push_back(off * 1e9 / uav_steps);
+      ratio.push_back(on / off);
+    }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const std::size_t k = v.size() / 2;
+      return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
+    };
+    cost = {{"rounds", rounds},
+            {"on_ns_per_uav_step", median(on_ns)},
+            {"off_ns_per_uav_step", median(off_ns)},
+            {"ratio", median(ratio)},
+            {"on_rounds_ns", on_ns},
+            {"off_rounds_ns", off_ns}};
+  }
   const std::int64_t steps = simulation.step() - first;
   const double uav_steps = static_cast<double>(world.count) * static_cast<double>(steps);
   const sim::PhaseSeconds after = simulation.phase_seconds();
@@ -221,6 +276,9 @@ int RunBench(const BenchOptions& o, std::ostream& out) {
   j["threads"] = simulation.threads();
   j["seed"] = o.seed;
   j["memory_kib"] = o.memory_kib;
+  j["swarm_metrics"] = o.swarm_metrics == SwarmMetricsMode::kOn    ? "on"
+                       : o.swarm_metrics == SwarmMetricsMode::kOff ? "off"
+                                                                   : "compare";
   j["world"] = {{"groups", group_count},
                 {"arena_m", {size.x, size.y, size.z}},
                 {"pillar_size_m", pillar_size},
@@ -237,7 +295,10 @@ int RunBench(const BenchOptions& o, std::ostream& out) {
                                 {"control", ns(after.control, before.control)},
                                 {"radio", ns(after.radio, before.radio)},
                                 {"integrate", ns(after.integrate, before.integrate)},
-                                {"metrics", ns(after.metrics, before.metrics)}};
+                                {"metrics", ns(after.metrics, before.metrics)},
+                {"swarm", ns(after.swarm, before.swarm)}};
+  // compare: the flight with the swarm metrics (the figures above) against the one without
+  if (without) j["swarm_metrics_cost"] = cost;
   j["modes_at_end"] = mode_share;
   j["collisions"] = {{"uav_obstacle", m.collisions_uav_obstacle}, {"uav_uav", m.collisions_uav_uav}};
   j["messages"] = {{"sent", m.messages_sent}, {"delivered", m.messages_delivered}};

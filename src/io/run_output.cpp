@@ -1,6 +1,7 @@
 #include "triflock/io/run_output.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -60,6 +61,17 @@ nlohmann::ordered_json EventJson(const sim::Event& e, double dt) {
   if (e.type == sim::Event::Type::kRepair) j["leader"] = e.other;  // -1: promoted to lead the team
   j["mode"] = core::ModeName(e.mode);
   return j;
+}
+
+// the swarm metrics' values in the order of metrics.json's `swarm` and of
+// timeseries.csv's last columns (docs/metrics.md)
+constexpr std::size_t kSwarmValues = 12;
+constexpr const char* kSwarmNames[kSwarmValues] = {"safety",   "order",    "union",    "connectivity",
+                                                   "obstacle_safety", "phi_vel", "phi_corr", "phi_coll",
+                                                   "phi_wall", "phi_disc", "phi_cluster", "fitness"};
+std::array<double, kSwarmValues> SwarmValues(const sim::SwarmFigures& f) {
+  return {f.safety,  f.order,    f.union_share, f.connectivity, f.obstacle_safety, f.phi_vel,
+          f.phi_corr, f.phi_coll, f.phi_wall,   f.phi_disc,     f.phi_cluster,     f.fitness};
 }
 
 }  // namespace
@@ -161,6 +173,12 @@ nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bo
                  {"repairs", m.repairs},
                  {"readings_dropped", m.readings_dropped},
                  {"nan_readings", m.nan_readings}};
+  if (m.swarm) {
+    nlohmann::ordered_json swarm;
+    const auto values = SwarmValues(*m.swarm);
+    for (std::size_t k = 0; k < kSwarmValues; ++k) swarm[kSwarmNames[k]] = values[k];
+    j["swarm"] = std::move(swarm);
+  }
   j["wall_time_s"] = wall_time_s;
   return j;
 }
@@ -172,7 +190,12 @@ RunRecorder::RunRecorder(fs::path dir, std::string resolved_yaml)
       events_(dir_ / "events.jsonl"),
       timeseries_(dir_ / "timeseries.csv") {
   trajectory_buffer_.Append("t,id,x,y,z,mode,leader\n");
-  timeseries_buffer_.Append("t,min_separation_m,formation_error_rms_m,formation_error_max_m,messages_sent\n");
+  std::string header = "t,min_separation_m,formation_error_rms_m,formation_error_max_m,messages_sent";
+  for (const char* name : kSwarmNames) {
+    header += ',';
+    header += name;
+  }
+  timeseries_buffer_.Append(header + "\n");
 }
 
 void RunRecorder::FlushBuffers(bool force) {
@@ -312,15 +335,26 @@ void RunRecorder::Record(const sim::Simulation& sim) {
     ts = WriteFixed(ts, s.formation_error_max_m, 6);
     *ts++ = ',';
     ts = WriteInt(ts, s.messages_sent);
-    *ts++ = '\n';
     timeseries_buffer_.Commit(ts);
   } else if (s.min_separation_m) {
-    timeseries_buffer_.Append(fmt::format("{:.4f},{:.6f},{:.6f},{:.6f},{}\n", t, *s.min_separation_m,
+    timeseries_buffer_.Append(fmt::format("{:.4f},{:.6f},{:.6f},{:.6f},{}", t, *s.min_separation_m,
                                           s.formation_error_rms_m, s.formation_error_max_m, s.messages_sent));
   } else {
-    timeseries_buffer_.Append(fmt::format("{:.4f},,{:.6f},{:.6f},{}\n", t, s.formation_error_rms_m,
+    timeseries_buffer_.Append(fmt::format("{:.4f},,{:.6f},{:.6f},{}", t, s.formation_error_rms_m,
                                           s.formation_error_max_m, s.messages_sent));
   }
+  // the swarm metrics, six decimals (WriteFixed takes every value they can have)
+  char* sw = timeseries_buffer_.Reserve(kSwarmValues * (kMaxNumberChars + 1) + 1);
+  if (s.swarm) {
+    for (double v : SwarmValues(*s.swarm)) {
+      *sw++ = ',';
+      sw = WriteFixed(sw, v, 6);
+    }
+  } else {
+    for (std::size_t k = 0; k < kSwarmValues; ++k) *sw++ = ',';
+  }
+  *sw++ = '\n';
+  timeseries_buffer_.Commit(sw);
   for (const sim::Event& e : sim.events()) {
     const auto j = EventJson(e, sim.world().def.sim.dt);
     events_buffer_ += j.dump();

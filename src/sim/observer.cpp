@@ -37,7 +37,8 @@ Observer::Observer(const World& world, int threads)
       watch_(static_cast<std::size_t>(world.count)),
       formation_block_sq_((static_cast<std::size_t>(world.count) + kObserveBlock - 1) / kObserveBlock, 0.0),
       team_at_goal_(static_cast<std::size_t>(world.team_count()), 0),
-      threads_(static_cast<std::size_t>(threads)) {
+      threads_(static_cast<std::size_t>(threads)),
+      swarm_(world) {
   for (Thread& s : threads_) {
     s.events.reserve(64);
     s.team_events.reserve(8);
@@ -91,6 +92,7 @@ void Observer::Observe(ThreadPool& pool, const SwarmState& state, const UavGrid&
     s.events.clear();
     s.team_events.clear();
     s.collisions_obstacle = 0;
+    s.box_contacts = 0;
     s.followers = 0;
     s.reached = 0;
     s.repairs = 0;
@@ -116,6 +118,13 @@ void Observer::Observe(ThreadPool& pool, const SwarmState& state, const UavGrid&
     }
     s.seconds += Seconds(t0, Clock::now());
   });
+
+  if (swarm_on_) {
+    std::int64_t box_contacts = 0;
+    for (const Thread& s : threads_) box_contacts += s.box_contacts;
+    swarm_.Observe(pool, state, grid, step, box_contacts);
+    summary_.swarm = swarm_.step_values();
+  }
 
   const auto t0 = Clock::now();
   double min_sep2 = std::numeric_limits<double>::infinity();
@@ -151,9 +160,12 @@ void Observer::ObserveBlock(const SwarmState& state, SensingHints& hints, std::s
     const double faces = DistanceToArenaFaces(world_.def.arena, p);
     double box_d2 = std::numeric_limits<double>::infinity();
     std::uint8_t near = faces <= range ? kNearFace : 0;
+    std::int32_t box_contacts = 0;  // boxes touched (the swarm metrics' obstacle safety)
     for (std::int32_t id : world_.obstacles->Near(p)) {
       const Vec3 g = BoxGaps(boxes[static_cast<std::size_t>(id)], p);
-      box_d2 = std::min(box_d2, g.x * g.x + g.y * g.y + g.z * g.z);
+      const double d2 = g.x * g.x + g.y * g.y + g.z * g.z;
+      box_d2 = std::min(box_d2, d2);
+      if (d2 < radius2_margin && std::sqrt(d2) < radius) ++box_contacts;
     }
     if (box_d2 <= box_range2) near |= kNearBox;
     hints.near_static[i] = near;
@@ -161,6 +173,7 @@ void Observer::ObserveBlock(const SwarmState& state, SensingHints& hints, std::s
     if (!fallen) {
       s.min_clearance = std::min(s.min_clearance, faces);
       s.min_box_d2 = std::min(s.min_box_d2, box_d2);
+      s.box_contacts += box_contacts;
     }
     const bool touching_now = !fallen && (faces < radius || (box_d2 < radius2_margin && std::sqrt(box_d2) < radius));
     const Mode mode = state.mode[i];
@@ -342,6 +355,7 @@ void Observer::Fill(const SwarmState& state, Metrics& m) const {
   m.planning_memory = world_.def.planner.memory_kib > 0;
   m.unreachable = unreachable_;
   std::sort(m.unreachable.begin(), m.unreachable.end());
+  if (swarm_on_) m.swarm = swarm_.Averages();
 }
 
 }  // namespace triflock::sim

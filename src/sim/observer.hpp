@@ -11,6 +11,7 @@
 
 #include "parallel.hpp"
 #include "sensing.hpp"
+#include "swarm_metrics.hpp"
 #include "swarm_state.hpp"
 #include "triflock/sim/simulation.hpp"
 #include "triflock/sim/world.hpp"
@@ -32,6 +33,10 @@ class Observer {
   // next step's sensing. `messages` were sent during the step.
   void Observe(ThreadPool& pool, const SwarmState& state, const UavGrid& grid, SensingHints& hints, std::int64_t step,
                std::int64_t messages);
+
+  // the swarm metrics (swarm_metrics.hpp), on unless turned off before the first step
+  void set_swarm_metrics(bool on) { swarm_on_ = on; }
+  double swarm_seconds() const { return swarm_.seconds(); }
 
   // the integrate pass adds each UAV's distance flown here
   std::vector<double>& path_length() { return path_length_; }
@@ -57,6 +62,7 @@ class Observer {
     std::vector<Event> events;       // per-UAV events of this thread's UAVs, in id order
     std::vector<Event> team_events;
     std::int64_t collisions_obstacle = 0;
+    std::int64_t box_contacts = 0;   // (UAV, box) pairs in contact, for the swarm metrics
     std::int64_t followers = 0;
     std::int32_t reached = 0;
     std::int32_t repairs = 0;
@@ -108,6 +114,8 @@ class Observer {
   std::vector<std::int32_t> unreachable_;     // in the order reported (ties by id)
   bool ended_ = false;
   std::vector<Thread> threads_;               // one per thread, merged in thread (= UAV id) order
+  SwarmMetrics swarm_;
+  bool swarm_on_ = true;
   StepSummary summary_;
   std::vector<Event> events_;
 };

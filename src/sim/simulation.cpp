@@ -126,6 +126,7 @@ const std::vector<std::uint8_t>& Simulation::following() const { return stages_-
 const std::vector<std::int32_t>& Simulation::leaders() const { return stages_->state.leader; }
 const StepSummary& Simulation::last_summary() const { return stages_->observer.summary(); }
 const std::vector<Event>& Simulation::events() const { return stages_->observer.events(); }
+void Simulation::set_swarm_metrics(bool on) { stages_->observer.set_swarm_metrics(on); }
 bool Simulation::MissionAccomplished() const { return stages_->observer.MissionAccomplished(stages_->state); }
 
 void Simulation::Step() {
@@ -162,6 +163,7 @@ void Simulation::Step() {
   total.radio = s.radio.seconds();
   for (int t = 0; t < s.grid.threads(); ++t) total.metrics += s.grid.sweep(t).seconds;
   total.metrics += s.observer.seconds();
+  total.swarm = s.observer.swarm_seconds();
   phase_total_ = total;
 }
 

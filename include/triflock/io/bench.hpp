@@ -11,6 +11,11 @@
 
 namespace triflock::io {
 
+// `--swarm-metrics`: fly with the swarm metrics (docs/metrics.md), without,
+// or compare both: two simulations of the same world flown in interleaved
+// rounds of the same steps, each round timed (docs/benchmarks.md)
+enum class SwarmMetricsMode { kOn, kOff, kCompare };
+
 struct BenchOptions {
   std::int64_t uavs = 1000;
   std::int64_t obstacles = 1000;
@@ -23,6 +28,8 @@ struct BenchOptions {
   // own, centred on the swarm's, and the arena is the larger of the two.
   double pillar_size_m = 0.0;
   std::int32_t memory_kib = 8;  // planner.memory_kib of every UAV (0: the paper's memoryless rules)
+  SwarmMetricsMode swarm_metrics = SwarmMetricsMode::kOn;
+  std::int64_t rounds = 5;      // kCompare: the timed steps are flown in this many rounds on each
 };
 
 // The synthetic world: independent triangle groups of three, each with its own

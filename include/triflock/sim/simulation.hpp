@@ -49,6 +49,23 @@ struct Event {
 static_assert(sizeof(Event) == 16, "an event is 16 bytes");
 constexpr const char* EventTypeName(Event::Type type) { return Event::kTypeNames[static_cast<std::size_t>(type)]; }
 
+// The field's swarm metrics (docs/metrics.md): one step's values, or their
+// time averages over the flight, over the UAVs still flying.
+struct SwarmFigures {
+  double safety = 1.0;           // 1 - share of UAV pairs in contact (SwarmLab)
+  double order = 1.0;            // mean heading alignment of each UAV with its neighbours', -1 .. 1
+  double union_share = 1.0;      // (N - components) / (N - 1) of the neighbour graph
+  double connectivity = 0.0;     // λ2 of the neighbour graph's Laplacian / N
+  double obstacle_safety = 1.0;  // 1 - share of (UAV, obstacle box) pairs in contact
+  double phi_vel = 0.0;          // m/s, mean speed (Vásárhelyi)
+  double phi_corr = 0.0;         // mean v̂_i · v̂_j over neighbour pairs
+  double phi_coll = 0.0;         // share of UAV pairs in contact
+  double phi_wall = 0.0;         // m, mean distance outside the arena
+  double phi_disc = 0.0;         // UAVs without a neighbour
+  double phi_cluster = 0.0;      // UAVs in the smallest cluster (component)
+  double fitness = 0.0;          // the product of Vásárhelyi's F terms, 0 .. 1
+};
+
 struct Metrics {
   bool success = false;
   std::int32_t uav_count = 0;
@@ -78,6 +95,7 @@ struct Metrics {
   std::int64_t readings_dropped = 0;    // sensor readings lost to faults.sensor_dropout
   bool planning_memory = false;         // planner.memory_kib > 0: metrics.json lists `unreachable`
   std::vector<std::int32_t> unreachable;  // UAVs whose planning map proved their goal unreachable, by id
+  std::optional<SwarmFigures> swarm;      // time averages (absent only with the swarm metrics off)
 };
 
 // Per-step values of the swarm as a whole (timeseries.csv, report charts).
@@ -87,11 +105,13 @@ struct StepSummary {
   double formation_error_rms_m = 0.0;
   double formation_error_max_m = 0.0;
   std::int64_t messages_sent = 0;  // this step
+  std::optional<SwarmFigures> swarm;  // this step's (absent only with the swarm metrics off)
 };
 
 // Time spent in each part of Simulation::Step, in seconds summed over the
 // threads (with one thread: wall time). `index` is the UAV grid rebuilt every
-// step, `metrics` everything Observe does besides it.
+// step, `metrics` everything Observe does besides it and the swarm metrics,
+// `swarm` those (docs/metrics.md).
 struct PhaseSeconds {
   double index = 0.0;
   double sense = 0.0;
@@ -99,7 +119,8 @@ struct PhaseSeconds {
   double radio = 0.0;
   double integrate = 0.0;
   double metrics = 0.0;
-  double total() const { return index + sense + control + radio + integrate + metrics; }
+  double swarm = 0.0;
+  double total() const { return index + sense + control + radio + integrate + metrics + swarm; }
 };
 
 class Simulation {
@@ -113,6 +134,10 @@ class Simulation {
   // the radio broadcast (radio.hpp), and at the new positions the UAV grid and
   // pair sweep (uav_grid.hpp) and the observer (observer.hpp).
   void Step();
+  // The swarm metrics (docs/metrics.md) are on by default; off, metrics()
+  // and last_summary() carry none. Only for measuring their cost (`triflock
+  // bench --swarm-metrics`): call before the first Step. The flight is the same.
+  void set_swarm_metrics(bool on);
   // every UAV reached its goal, or the time is up
   bool Finished() const { return finished_; }
   bool MissionAccomplished() const;
