@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
+#include "triflock/core/assert.hpp"
 #include "triflock/core/types.hpp"
 #include "triflock/sim/random.hpp"
 
@@ -142,62 +144,65 @@ double AlgebraicConnectivity(std::span<const std::int32_t> offsets, std::span<co
                              LanczosWorkspace& ws) {
   const std::size_t n = offsets.empty() ? 0 : offsets.size() - 1;
   if (n < 2) return 0.0;
-  const std::size_t steps = std::min<std::size_t>(n - 1, kLanczosSteps);
-  ws.basis.resize((steps + 1) * n);
+  ws.q.resize(n);
+  ws.q_prev.assign(n, 0.0);
   ws.w.resize(n);
   ws.alpha.clear();
   ws.beta.clear();
+  double* q = ws.q.data();
+  double* q_prev = ws.q_prev.data();
   double* w = ws.w.data();
-  auto vec = [&](std::size_t k) { return ws.basis.data() + k * n; };
   auto dot = [n](const double* a, const double* b) {
     double s = 0.0;
     for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
     return s;
   };
-  // w minus its mean: the Laplacian's kernel (the constant vector) is kept out
+  // v minus its mean: the Laplacian's kernel (the constant vector) is kept
+  // out at every step (rounding would otherwise bring it back, and with it a
+  // Ritz value near 0 that is not λ2)
   auto deflate = [n](double* v) {
     double mean = 0.0;
     for (std::size_t i = 0; i < n; ++i) mean += v[i];
     mean /= static_cast<double>(n);
     for (std::size_t i = 0; i < n; ++i) v[i] -= mean;
   };
-  auto scale = [n](double* v, double f) {
-    for (std::size_t i = 0; i < n; ++i) v[i] *= f;
-  };
   // a fixed start with a share of every eigenvector (in general): hashed ids
-  double* q0 = vec(0);
-  for (std::size_t i = 0; i < n; ++i) q0[i] = UnitFromBits(SplitMix64(i + 0x5eed)) - 0.5;
-  deflate(q0);
-  scale(q0, 1.0 / std::sqrt(dot(q0, q0)));
-  for (std::size_t k = 0; k < steps; ++k) {
-    const double* q = vec(k);
-    for (std::size_t i = 0; i < n; ++i) {  // w = L q
+  for (std::size_t i = 0; i < n; ++i) q[i] = UnitFromBits(SplitMix64(i + 0x5eed)) - 0.5;
+  deflate(q);
+  {
+    const double f = 1.0 / std::sqrt(dot(q, q));
+    for (std::size_t i = 0; i < n; ++i) q[i] *= f;
+  }
+  double b_prev = 0.0;
+  for (int k = 0; k < kLanczosSteps; ++k) {
+    for (std::size_t i = 0; i < n; ++i) {  // w = L q - b_prev q_prev
       double s = static_cast<double>(offsets[i + 1] - offsets[i]) * q[i];
       for (std::int32_t e = offsets[i]; e < offsets[i + 1]; ++e) s -= q[static_cast<std::size_t>(neighbours[e])];
-      w[i] = s;
+      w[i] = s - b_prev * q_prev[i];
     }
-    const double a = dot(w, q);
+    double a = dot(w, q);
+    for (std::size_t i = 0; i < n; ++i) w[i] -= a * q[i];
+    // local reorthogonalisation (against q, and the constant vector): the
+    // three-term recurrence's own rounding, not the lost global
+    // orthogonality, whose only effect is copies ("ghosts") of Ritz values
+    // that have converged to eigenvalues; none lies below λ2
+    deflate(w);
+    const double c = dot(w, q);
+    for (std::size_t i = 0; i < n; ++i) w[i] -= c * q[i];
+    a += c;
     ws.alpha.push_back(a);
-    if (k + 1 == steps) break;
-    // full reorthogonalisation, twice (rounding would otherwise bring back
-    // the converged directions and the constant vector)
-    for (int pass = 0; pass < 2; ++pass) {
-      deflate(w);
-      for (std::size_t l = 0; l <= k; ++l) {
-        const double* ql = vec(l);
-        const double c = dot(w, ql);
-        for (std::size_t i = 0; i < n; ++i) w[i] -= c * ql[i];
-      }
-    }
+    if (k + 1 == kLanczosSteps) break;
     const double b = std::sqrt(dot(w, w));
     // an invariant subspace: its eigenvalues are exact, and hold the smallest
     // (the start has a share of every eigenvector)
     if (!(b > 1e-10 * (std::fabs(a) + 1.0))) break;
     ws.beta.push_back(b);
-    double* next = vec(k + 1);
-    for (std::size_t i = 0; i < n; ++i) next[i] = w[i] / b;
+    for (std::size_t i = 0; i < n; ++i) {
+      q_prev[i] = q[i];
+      q[i] = w[i] / b;
+    }
+    b_prev = b;
   }
-  ws.beta.resize(ws.alpha.size() - 1);
   return std::max(0.0, SmallestEigenvalue(ws.alpha, ws.beta));
 }
 
@@ -213,11 +218,14 @@ SwarmMetrics::SwarmMetrics(const World& world) : world_(world), params_(SwarmMet
     prev_y_[i] = s.y;
     prev_z_[i] = s.z;
   }
-  ux_.assign(n, 0.0f);
-  uy_.assign(n, 0.0f);
-  uz_.assign(n, 0.0f);
+  slot_.assign(n, 0);
+  hx_.assign(n, 0.0f);
+  hy_.assign(n, 0.0f);
+  hz_.assign(n, 0.0f);
+  live_.assign(n, 0);
+  links_.assign(n, 0);
+  align_.assign(n, 0.0);
   parent_.resize(n);
-  cluster_size_.assign(n, 0);
   blocks_.resize((n + kSwarmBlock - 1) / kSwarmBlock);
 }
 
@@ -227,16 +235,25 @@ void SwarmMetrics::SetPrevious(const SwarmState& state) {
   prev_z_ = state.z;
 }
 
+void SwarmMetrics::Slots(const UavGrid& grid, std::size_t first, std::size_t last) {
+  // each UAV's slot in the grid's cell order
+  const std::int32_t* ids = grid.ids();
+  std::int32_t* slot = slot_.data();
+  for (std::size_t k = first; k < last; ++k) slot[static_cast<std::size_t>(ids[k])] = static_cast<std::int32_t>(k);
+}
+
 void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
-  // per UAV: the velocity over the step just flown, its unit vector, the
-  // distance outside the arena; the previous positions move on
+  // per UAV: the velocity over the step just flown, its unit vector (stored
+  // at the UAV's slot, for the pair sweep), the distance outside the arena;
+  // the previous positions move on
   const auto n = static_cast<std::size_t>(world_.count);
   const double inv_dt = 1.0 / world_.def.sim.dt;
   const std::size_t begin = block * kSwarmBlock;
   const std::size_t end = std::min(n, begin + kSwarmBlock);
   BlockSums sums;
   for (std::size_t i = begin; i < end; ++i) {
-    parent_[i] = static_cast<std::int32_t>(i);
+    const auto k = static_cast<std::size_t>(slot_[i]);
+    parent_[k] = static_cast<std::int32_t>(k);
     const double x = state.x[i], y = state.y[i], z = state.z[i];
     const double vx = (x - prev_x_[i]) * inv_dt;
     const double vy = (y - prev_y_[i]) * inv_dt;
@@ -245,7 +262,8 @@ void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
     prev_y_[i] = y;
     prev_z_[i] = z;
     float hx = 0.0f, hy = 0.0f, hz = 0.0f;
-    if (!state.failed[i]) {
+    const bool flying = !state.failed[i];
+    if (flying) {
       const double speed = std::sqrt(vx * vx + vy * vy + vz * vz);
       if (speed > params_.still_mps) {
         hx = static_cast<float>(vx / speed);
@@ -256,49 +274,227 @@ void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
       sums.wall += DistanceOutside(params_.inside, {x, y, z});
       ++sums.flying;
     }
-    ux_[i] = hx;
-    uy_[i] = hy;
-    uz_[i] = hz;
+    hx_[k] = hx;
+    hy_[k] = hy;
+    hz_[k] = hz;
+    live_[k] = flying ? 1 : 0;
   }
   blocks_[block] = sums;
 }
 
-void SwarmMetrics::Neighbours(const SwarmState& state, const UavGrid& grid, std::size_t block, bool parallel) {
-  // per flying UAV: its neighbours (flying UAVs within the range), their
-  // heading alignment, contacts and the union-find links (each pair once,
-  // from its smaller id)
+namespace {
+
+// how many cells apart (along a divided axis) two centres within `range` can
+// be, with cells `cell` wide: 1 when the range is under a cell, 2 up to two
+// cells... (padded against rounding: one more cell only costs candidates)
+// (the range is at most 1.5 spacings, a cell at least one: 2)
+constexpr std::int32_t kMaxReach = 3;
+std::int32_t CellReach(double range, double cell) {
+  return static_cast<std::int32_t>(std::floor(range / cell * (1.0 + 1e-9) + 1e-9)) + 1;
+}
+
+}  // namespace
+
+void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int64_t first_row, std::int64_t last_row,
+                         bool parallel, StripeSums& out) {
+  // Every pair of flying UAVs within the neighbour range, once: cell by cell
+  // (rows first_row .. last_row - 1 of cells), each UAV meets the later UAVs
+  // of its cell and those of the cells "ahead" of it that its range overlaps (the
+  // rest of its row, the next rows of its layer, the next layers), over
+  // cell-ordered positions and headings. Both ends' sums are kept: a UAV's
+  // neighbour count and its Σ v̂_i · v̂_j, which grows in the slot order of
+  // its neighbours (those before it in the cells behind, then those after),
+  // so that the same neighbours give the same bits however the rows are
+  // split. A pair whose later end lies in a later thread's rows adds to its
+  // earlier end only; that thread first replays the rows behind its own that
+  // reach into them (a prologue), adding to the later ends only.
+  const GridFrame& frame = grid.frame();
+  const std::int32_t dx = frame.dims(0);
+  const std::int32_t dy = frame.dims(1);
+  const std::int32_t dz = frame.dims(2);
+  const std::int32_t reach = CellReach(params_.neighbour_range_m, grid.cell_m());
+  // the runs of a cell: the rest of its row, `reach` rows of its layer, (2 reach + 1) rows of `reach` layers
+  constexpr int kMaxRuns = 1 + kMaxReach + kMaxReach * (2 * kMaxReach + 1);
+  TRIFLOCK_ASSERT(reach <= kMaxReach);
+  const std::int32_t* start = grid.starts();
+  // positions in cell order (UavGrid::Build)
+  const double* xs = state.next_x.data();
+  const double* ys = state.next_y.data();
+  const double* zs = state.next_z.data();
+  const float* hxs = hx_.data();
+  const float* hys = hy_.data();
+  const float* hzs = hz_.data();
+  const std::uint8_t* live = live_.data();
+  double* align = align_.data();
+  std::int32_t* links = links_.data();
+  std::int32_t* parent = parent_.data();
+  const double r2 = params_.neighbour_range_m * params_.neighbour_range_m;
+  const double contact2 = params_.contact_m * params_.contact_m;
+  const auto sdx = static_cast<std::size_t>(dx);
+  const std::int32_t own_from = start[static_cast<std::size_t>(first_row) * sdx];
+  const std::int32_t own_to = start[static_cast<std::size_t>(last_row) * sdx];
+  std::fill(align + own_from, align + own_to, 0.0);
+  std::fill(links + own_from, links + own_to, 0);
+  std::int64_t contacts = 0;
+
+  // calls run(from, to, row) for each run of slots in the cells ahead of
+  // cell (x, y, z) within `reach` cells, in ascending slot order (a run is
+  // one row's cells: all in or all out of a thread's rows)
+  auto for_runs = [&](std::int32_t x, std::int32_t y, std::int32_t z, auto&& run) {
+    const std::size_t c = frame.Row(z, y) + static_cast<std::size_t>(x);
+    const std::int32_t x0 = std::max(x - reach, 0);
+    const std::int32_t x1 = std::min(x + reach, dx - 1);
+    const std::int64_t row = std::int64_t{z} * dy + y;
+    if (x1 > x) run(start[c + 1], start[c + static_cast<std::size_t>(x1 - x) + 1], row);
+    for (std::int32_t yy = y + 1; yy <= std::min(y + reach, dy - 1); ++yy) {
+      const std::size_t r = frame.Row(z, yy);
+      run(start[r + static_cast<std::size_t>(x0)], start[r + static_cast<std::size_t>(x1) + 1], row + (yy - y));
+    }
+    for (std::int32_t zz = z + 1; zz <= std::min(z + reach, dz - 1); ++zz) {
+      for (std::int32_t yy = std::max(y - reach, 0); yy <= std::min(y + reach, dy - 1); ++yy) {
+        const std::size_t r = frame.Row(zz, yy);
+        run(start[r + static_cast<std::size_t>(x0)], start[r + static_cast<std::size_t>(x1) + 1],
+            std::int64_t{zz} * dy + yy);
+      }
+    }
+  };
+
+  // the prologue: rows behind first_row whose runs reach into this thread's
+  // rows, for the later ends' sums only (the earlier end's thread does the rest)
+  const std::int64_t back = dz > 1 ? std::int64_t{reach} * dy + reach : reach;
+  for (std::int64_t row = std::max<std::int64_t>(0, first_row - back); row < first_row; ++row) {
+    const auto y = static_cast<std::int32_t>(row % dy);
+    const auto z = static_cast<std::int32_t>(row / dy);
+    const std::size_t base = static_cast<std::size_t>(row) * sdx;
+    for (std::int32_t x = 0; x < dx; ++x) {
+      const std::size_t c = base + static_cast<std::size_t>(x);
+      for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
+        if (!live[k]) continue;
+        const double px = xs[k], py = ys[k], pz = zs[k];
+        const double hx = hxs[k], hy = hys[k], hz = hzs[k];
+        for_runs(x, y, z, [&](std::int32_t from, std::int32_t to, std::int64_t run_row) {
+          if (run_row < first_row || run_row >= last_row) return;
+          for (std::int32_t m = from; m < to; ++m) {
+            const double ex = xs[m] - px;
+            const double ey = ys[m] - py;
+            const double ez = zs[m] - pz;
+            const double d2 = ex * ex + ey * ey + ez * ez;
+            const bool in = (d2 <= r2) & (live[m] != 0);
+            const double dot = hx * static_cast<double>(hxs[m]) + hy * static_cast<double>(hys[m]) +
+                               hz * static_cast<double>(hzs[m]);
+            align[m] += in ? dot : 0.0;
+            links[m] += in ? 1 : 0;
+          }
+        });
+      }
+    }
+  }
+
+  // this thread's rows
+  constexpr std::int32_t kChunk = 64;  // candidates tested before their unions are made
+  for (std::int64_t row = first_row; row < last_row; ++row) {
+    const auto y = static_cast<std::int32_t>(row % dy);
+    const auto z = static_cast<std::int32_t>(row / dy);
+    const std::size_t base = static_cast<std::size_t>(row) * sdx;
+    for (std::int32_t x = 0; x < dx; ++x) {
+      const std::size_t c = base + static_cast<std::size_t>(x);
+      const std::int32_t a = start[c];
+      const std::int32_t b = start[c + 1];
+      if (a == b) continue;
+      // the cell's runs ahead (empty ones left out), each in or out of this thread's rows
+      std::int32_t run_from[kMaxRuns];
+      std::int32_t run_to[kMaxRuns];
+      bool run_in[kMaxRuns];
+      int runs = 0;
+      for_runs(x, y, z, [&](std::int32_t from, std::int32_t to, std::int64_t run_row) {
+        if (from == to) return;
+        run_from[runs] = from;
+        run_to[runs] = to;
+        run_in[runs++] = run_row < last_row;
+      });
+      for (std::int32_t k = a; k < b; ++k) {
+        if (!live[k]) continue;
+        const double px = xs[k], py = ys[k], pz = zs[k];
+        const double hx = hxs[k], hy = hys[k], hz = hzs[k];
+        double acc = align[k];  // the neighbours before k, already in
+        std::int32_t count = links[k];
+        std::int32_t root = -1;  // k's root (one thread: kept as it changes)
+        // the candidates from .. to - 1; `both`: also the later ends' sums
+        auto visit = [&](std::int32_t from, std::int32_t to, auto both) {
+          std::int32_t found[kChunk];
+          double found_dot[kChunk];
+          for (std::int32_t m0 = from; m0 < to; m0 += kChunk) {
+            const std::int32_t m1 = std::min(to, m0 + kChunk);
+            // the range tests, branch-free: the neighbours and their v̂_i · v̂_j, packed
+            std::int32_t nfound = 0;
+            for (std::int32_t m = m0; m < m1; ++m) {
+              const double ex = xs[m] - px;
+              const double ey = ys[m] - py;
+              const double ez = zs[m] - pz;
+              const double d2 = ex * ex + ey * ey + ez * ez;
+              const bool in = (d2 <= r2) & (live[m] != 0);
+              found[nfound] = m;
+              found_dot[nfound] = hx * static_cast<double>(hxs[m]) + hy * static_cast<double>(hys[m]) +
+                                  hz * static_cast<double>(hzs[m]);
+              contacts += (in & (d2 < contact2)) ? 1 : 0;
+              nfound += in ? 1 : 0;
+            }
+            // the neighbours in slot order: both ends' sums, the unions
+            count += nfound;
+            for (std::int32_t f = 0; f < nfound; ++f) {
+              const std::int32_t m = found[f];
+              acc += found_dot[f];
+              if constexpr (decltype(both)::value) {
+                align[m] += found_dot[f];
+                ++links[m];
+              }
+              if (parallel) {
+                Unite(parent, k, m);
+                continue;
+              }
+              // one thread: no other writer, so plain stores (the same forest)
+              if (root < 0) {
+                root = k;
+                while (parent[root] != root) root = parent[root] = parent[parent[root]];
+              }
+              std::int32_t r = m;
+              while (parent[r] != r) r = parent[r] = parent[parent[r]];
+              if (r == root) continue;
+              if (r < root) std::swap(r, root);
+              parent[r] = root;  // the larger root under the smaller; root stays k's
+            }
+          }
+        };
+        // the rest of the cell and the rest of its row: one run
+        const bool row_run = runs > 0 && run_from[0] == b;
+        visit(k + 1, row_run ? run_to[0] : b, std::true_type{});
+        for (int r = row_run ? 1 : 0; r < runs; ++r) {
+          if (run_in[r]) {
+            visit(run_from[r], run_to[r], std::true_type{});
+          } else {
+            visit(run_from[r], run_to[r], std::false_type{});
+          }
+        }
+        align[k] = acc;
+        links[k] = count;
+      }
+    }
+  }
+  out.contacts += contacts;
+}
+
+void SwarmMetrics::Reduce(const SwarmState& state, std::size_t block) {
+  // per flying UAV, in id order: its alignment with its neighbours (the sums
+  // of the sweep, at its slot)
   const auto n = static_cast<std::size_t>(world_.count);
   const std::size_t begin = block * kSwarmBlock;
   const std::size_t end = std::min(n, begin + kSwarmBlock);
-  const double contact2 = params_.contact_m * params_.contact_m;
-  const std::uint8_t* failed = state.failed.data();
-  const double* xs = state.x.data();
-  const double* ys = state.y.data();
-  const double* zs = state.z.data();
-  std::int32_t* parent = parent_.data();
   BlockSums& sums = blocks_[block];
   for (std::size_t i = begin; i < end; ++i) {
-    if (failed[i]) continue;
-    const double hx = ux_[i], hy = uy_[i], hz = uz_[i];
-    std::int32_t links = 0;
-    double align = 0.0;
-    grid.ForNeighbours(state, i, params_.neighbour_range_m, [&](std::size_t j) {
-      if (failed[j]) return;
-      ++links;
-      align += hx * static_cast<double>(ux_[j]) + hy * static_cast<double>(uy_[j]) + hz * static_cast<double>(uz_[j]);
-      if (j < i) return;
-      const double ex = xs[j] - xs[i], ey = ys[j] - ys[i], ez = zs[j] - zs[i];
-      if (ex * ex + ey * ey + ez * ez < contact2) ++sums.contacts;
-      if (parallel) {
-        Unite(parent, static_cast<std::int32_t>(i), static_cast<std::int32_t>(j));
-      } else {
-        // one thread: no other writer, so plain stores (the same forest)
-        std::int32_t a = static_cast<std::int32_t>(i), b = static_cast<std::int32_t>(j);
-        while (parent[a] != a) a = parent[a] = parent[parent[a]];
-        while (parent[b] != b) b = parent[b] = parent[parent[b]];
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-      }
-    });
+    if (state.failed[i]) continue;
+    const auto k = static_cast<std::size_t>(slot_[i]);
+    const std::int32_t links = links_[k];
+    const double align = align_[k];
     sums.order += links > 0 ? align / links : 1.0;  // a UAV without neighbours counts 1 (SwarmLab)
     sums.corr += align;
     sums.neighbour_links += links;
@@ -332,14 +528,25 @@ void SwarmMetrics::Observe(ThreadPool& pool, const SwarmState& state, const UavG
   const auto blocks = static_cast<std::int64_t>(blocks_.size());
   const bool parallel = pool.ChunksFor(world_.count, ThreadPool::kMinPerThread) > 1;
   const std::int64_t per_thread = parallel ? 1 : blocks + 1;
-  // headings first: the neighbour pass reads every UAV's
+  const int threads = pool.size();
+  if (stripes_.size() < static_cast<std::size_t>(threads)) stripes_.resize(static_cast<std::size_t>(threads));
+  for (StripeSums& s : stripes_) s = StripeSums{};
+  // slots, then headings at them, then the pair sweep (which reads every
+  // UAV's), then the per-UAV sums in id order
+  pool.ForThreads(static_cast<std::int64_t>(n), parallel ? ThreadPool::kMinPerThread : static_cast<std::int64_t>(n) + 1,
+                  [&](std::int64_t first, std::int64_t last, int) {
+                    Slots(grid, static_cast<std::size_t>(first), static_cast<std::size_t>(last));
+                  });
   pool.ForThreads(blocks, per_thread, [&](std::int64_t first, std::int64_t last, int) {
     for (auto b = static_cast<std::size_t>(first); b < static_cast<std::size_t>(last); ++b) Headings(state, b);
   });
+  const GridFrame& frame = grid.frame();
+  const std::int64_t rows = std::int64_t{frame.dims(1)} * frame.dims(2);
+  pool.ForThreads(rows, parallel ? 1 : rows + 1, [&](std::int64_t first, std::int64_t last, int thread) {
+    Sweep(state, grid, first, last, parallel, stripes_[static_cast<std::size_t>(thread)]);
+  });
   pool.ForThreads(blocks, per_thread, [&](std::int64_t first, std::int64_t last, int) {
-    for (auto b = static_cast<std::size_t>(first); b < static_cast<std::size_t>(last); ++b) {
-      Neighbours(state, grid, b, parallel);
-    }
+    for (auto b = static_cast<std::size_t>(first); b < static_cast<std::size_t>(last); ++b) Reduce(state, b);
   });
   BlockSums total;
   for (const BlockSums& s : blocks_) {
@@ -348,29 +555,32 @@ void SwarmMetrics::Observe(ThreadPool& pool, const SwarmState& state, const UavG
     total.order += s.order;
     total.corr += s.corr;
     total.neighbour_links += s.neighbour_links;
-    total.contacts += s.contacts;
     total.flying += s.flying;
     total.lonely += s.lonely;
   }
-  // components and their sizes (serial: a find a UAV)
+  std::int64_t contacts = 0;
+  for (const StripeSums& s : stripes_) contacts += s.contacts;
+  // components and their sizes (serial: a find a UAV), over slots; links_
+  // (read) now counts each root's component
   std::int32_t components = 0;
   std::int32_t smallest = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!state.failed[i]) ++cluster_size_[static_cast<std::size_t>(FindRoot(parent_.data(), static_cast<std::int32_t>(i)))];
+  std::int32_t* size = links_.data();
+  for (std::size_t k = 0; k < n; ++k) size[k] = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (live_[k]) ++size[static_cast<std::size_t>(FindRoot(parent_.data(), static_cast<std::int32_t>(k)))];
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (state.failed[i] || parent_[i] != static_cast<std::int32_t>(i)) continue;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!live_[k] || parent_[k] != static_cast<std::int32_t>(k)) continue;
     ++components;
-    smallest = components == 1 ? cluster_size_[i] : std::min(smallest, cluster_size_[i]);
+    smallest = components == 1 ? size[k] : std::min(smallest, size[k]);
   }
-  for (std::size_t i = 0; i < n; ++i) cluster_size_[i] = 0;
 
   // the per-step values; the cases a formula leaves undefined (no pair, one
   // UAV, none flying) as docs/metrics.md says
   const double flying = total.flying;
   const double pairs = flying * (flying - 1.0) / 2.0;
   SwarmFigures v;
-  v.phi_coll = pairs > 0.0 ? static_cast<double>(total.contacts) / pairs : 0.0;
+  v.phi_coll = pairs > 0.0 ? static_cast<double>(contacts) / pairs : 0.0;
   v.safety = 1.0 - v.phi_coll;
   v.order = total.flying > 0 ? total.order / flying : 1.0;
   v.union_share = total.flying > 1 ? (flying - components) / (flying - 1.0) : 1.0;

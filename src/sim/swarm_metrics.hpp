@@ -46,19 +46,19 @@ double SwarmFitness(const SwarmFigures& phi, const SwarmMetricParams& params);
 
 // Scratch of AlgebraicConnectivity, kept between calls (no allocation once big enough).
 struct LanczosWorkspace {
-  std::vector<double> basis;  // the Lanczos vectors, (steps + 1) x n
-  std::vector<double> w;      // n
-  std::vector<double> alpha, beta;
+  std::vector<double> q, q_prev, w;  // n each: the three vectors of the recurrence
+  std::vector<double> alpha, beta;   // the tridiagonal, at most kLanczosSteps each
 };
-// Lanczos steps of AlgebraicConnectivity: exact (to rounding) for graphs of up
-// to kLanczosSteps + 1 nodes, an upper estimate above (docs/metrics.md).
+// Lanczos steps of AlgebraicConnectivity (docs/metrics.md).
 constexpr int kLanczosSteps = 64;
 // λ2, the second smallest eigenvalue of the Laplacian of an undirected graph
 // of n = offsets.size() - 1 nodes given as adjacency lists (node k's
 // neighbours are neighbours[offsets[k] .. offsets[k + 1]), each edge listed
-// from both ends): Lanczos with full reorthogonalisation on the complement of
-// the constant vector, from a fixed start, so the result is deterministic.
-// 0 for fewer than two nodes.
+// from both ends): at most kLanczosSteps steps of the three-term Lanczos
+// recurrence on the complement of the constant vector (every vector deflated
+// against it), from a fixed start, so the result is deterministic; the
+// smallest eigenvalue of the tridiagonal by bisection. O(n) memory (three
+// vectors). 0 for fewer than two nodes.
 double AlgebraicConnectivity(std::span<const std::int32_t> offsets, std::span<const std::int32_t> neighbours,
                              LanczosWorkspace& workspace);
 
@@ -89,21 +89,32 @@ class SwarmMetrics {
     double order = 0.0;   // per-UAV mean heading alignment with its neighbours
     double corr = 0.0;    // v̂_i · v̂_j over ordered neighbour pairs
     std::int64_t neighbour_links = 0;  // ordered neighbour pairs
-    std::int64_t contacts = 0;         // unordered pairs in contact
     std::int32_t flying = 0;
     std::int32_t lonely = 0;           // flying UAVs without a neighbour
   };
+  // what one thread's rows of the pair sweep found (integers: any order)
+  struct alignas(64) StripeSums {
+    std::int64_t contacts = 0;  // unordered pairs in contact
+  };
+  void Slots(const UavGrid& grid, std::size_t first, std::size_t last);
   void Headings(const SwarmState& state, std::size_t block);
-  void Neighbours(const SwarmState& state, const UavGrid& grid, std::size_t block, bool parallel);
+  void Sweep(const SwarmState& state, const UavGrid& grid, std::int64_t first_row, std::int64_t last_row,
+             bool parallel, StripeSums& out);
+  void Reduce(const SwarmState& state, std::size_t block);
   double Connectivity(const SwarmState& state, const UavGrid& grid, std::int32_t flying);
 
   const World& world_;
   SwarmMetricParams params_;
-  std::vector<double> prev_x_, prev_y_, prev_z_;  // m, the positions of the last step
-  std::vector<float> ux_, uy_, uz_;               // unit velocity over the last step (0: still or failed)
-  std::vector<std::int32_t> parent_;              // union-find forest of the neighbour graph (root: the least id)
-  std::vector<std::int32_t> cluster_size_;        // per root
+  std::vector<double> prev_x_, prev_y_, prev_z_;  // m, per UAV: the positions of the last step
+  std::vector<std::int32_t> slot_;                // per UAV: its slot in the grid's cell order
+  // per slot (the grid's cell order, so that a run of cells is a run of memory):
+  std::vector<float> hx_, hy_, hz_;               // unit velocity over the last step (0: still or failed)
+  std::vector<std::uint8_t> live_;                // 1: flying
+  std::vector<std::int32_t> links_;               // neighbours; then, per root, the component's size
+  std::vector<double> align_;                     // Σ_j v̂_i · v̂_j over the neighbours, in slot order
+  std::vector<std::int32_t> parent_;              // union-find forest of the neighbour graph (root: the least slot)
   std::vector<BlockSums> blocks_;
+  std::vector<StripeSums> stripes_;               // one per thread
   // λ2 of the last estimate, held between estimates while the graph stays connected
   double lambda_ = 0.0;
   bool lambda_held_ = false;

@@ -68,6 +68,7 @@ void UavGrid::Plan() {
     inv_cell[a] = whole[a] ? 0.0 : 1.0 / cell;
   }
   frame_ = GridFrame(swarm_lo_, inv_cell, dims);
+  cell_m_ = cell;
 }
 
 void UavGrid::Build(SwarmState& state, std::int64_t step) {

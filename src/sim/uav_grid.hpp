@@ -43,6 +43,13 @@ class UavGrid {
     double seconds = 0.0;                 // since the start
   };
   const SweepThread& sweep(int thread) const { return sweep_[static_cast<std::size_t>(thread)]; }
+  // the grid of the last Build: its frame, and the UAV ids in cell order
+  // (cell c's are ids()[starts()[c]] .. ids()[starts()[c + 1] - 1], ascending;
+  // slot k's position is state.next_x, y, z[k] until the next step integrates)
+  const GridFrame& frame() const { return frame_; }
+  double cell_m() const { return cell_m_; }  // the cells' width (an axis of one cell: any width)
+  const std::int32_t* ids() const { return grid_.ids(); }
+  const std::int32_t* starts() const { return grid_.starts(); }
   int threads() const { return static_cast<int>(sweep_.size()); }
   double build_seconds() const { return build_seconds_; }
 
@@ -52,6 +59,7 @@ class UavGrid {
   const World& world_;
   // dense over the swarm's bounding box (inv_cell 0 for an axis that is not divided)
   GridFrame frame_;
+  double cell_m_ = 1.0;                   // m, at least uav_cell_m
   std::int64_t budget_ = 0;               // most cells
   Vec3 swarm_lo_, swarm_hi_;              // m, bounding box of the positions
   CellGrid grid_;                         // UAV ids by cell
