@@ -425,6 +425,45 @@ TEST(SwarmMetrics, GridMatchesAllPairsOnFiveHundredUavs) {
   EXPECT_EQ(std::memcmp(&three, &got, sizeof got), 0);
 }
 
+TEST(SwarmMetrics, PairSweepBeyondACellAndAcrossThreadsMatchesAllPairs) {
+  // the neighbour range wider than the grid's cells (2 cells of reach), flat
+  // and divided in height, many UAVs a cell: every pair once, and both ends'
+  // sums the same bits whichever rows each thread sweeps
+  struct Case {
+    double spacing;
+    Box arena;
+  };
+  for (const Case& c : {Case{2.0, {{-15, -15, 0}, {15, 15, 3}}}, Case{1.0, {{-10, -10, 0}, {10, 10, 20}}}}) {
+    WorldDef def = HandWorld(2000);
+    def.swarm.spacing = c.spacing;
+    def.arena = {c.arena.min, c.arena.max};
+    const World world = BuildWorld(def);
+    ASSERT_GT(SwarmMetricParamsOf(world).neighbour_range_m, world.uav_cell_m);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const Vec3 size = c.arena.max - c.arena.min;
+    std::vector<Uav> uavs(2000);
+    for (std::size_t i = 0; i < uavs.size(); ++i) {
+      uavs[i].p = c.arena.min + Vec3{size.x * u(rng), size.y * u(rng), size.z * u(rng)};
+      uavs[i].v = i % 7 == 0 ? Vec3{0, 0, 0} : Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      uavs[i].failed = i % 23 == 0;
+    }
+    const SwarmFigures want = AllPairs(world, uavs);
+    const SwarmFigures got = Measure(world, uavs);
+    EXPECT_GT(want.phi_corr, -1.0);
+    EXPECT_NEAR(got.phi_coll, want.phi_coll, 1e-15);
+    EXPECT_NEAR(got.order, want.order, 1e-6);
+    EXPECT_NEAR(got.phi_corr, want.phi_corr, 1e-6);
+    EXPECT_EQ(got.union_share, want.union_share);
+    EXPECT_EQ(got.phi_disc, want.phi_disc);
+    EXPECT_EQ(got.phi_cluster, want.phi_cluster);
+    for (int threads : {2, 3}) {
+      const SwarmFigures more = Measure(world, uavs, threads);
+      EXPECT_EQ(std::memcmp(&more, &got, sizeof got), 0) << threads << " threads, spacing " << c.spacing;
+    }
+  }
+}
+
 TEST(SwarmMetrics, ObserverReportsThemAndTheFlightIsTheSame) {
   // one UAV starting 0.05 m from a box (touching it), another box far away:
   // the first step's obstacle safety is 1 - 1 / (1 x 2)
