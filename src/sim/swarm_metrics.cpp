@@ -58,6 +58,7 @@ double DistanceOutside(const Box& box, Vec3 p) {
   const double gx = std::max({box.min.x - p.x, 0.0, p.x - box.max.x});
   const double gy = std::max({box.min.y - p.y, 0.0, p.y - box.max.y});
   const double gz = std::max({box.min.z - p.z, 0.0, p.z - box.max.z});
+  if (gx == 0.0 && gy == 0.0 && gz == 0.0) return 0.0;  // inside (the usual case): no square root
   return std::sqrt(gx * gx + gy * gy + gz * gz);
 }
 
@@ -420,9 +421,8 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
         std::int32_t count = links[k];
         std::int32_t root = -1;  // k's root (one thread: kept as it changes)
         // the candidates from .. to - 1; `both`: also the later ends' sums
-        auto visit = [&](std::int32_t from, std::int32_t to, auto both) {
+        auto visit = [&](std::int32_t from, std::int32_t to, auto both) __attribute__((always_inline)) {
           std::int32_t found[kChunk];
-          double found_dot[kChunk];
           for (std::int32_t m0 = from; m0 < to; m0 += kChunk) {
             const std::int32_t m1 = std::min(to, m0 + kChunk);
             // the range tests, branch-free: the neighbours and their v̂_i · v̂_j, packed
@@ -434,8 +434,6 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
               const double d2 = ex * ex + ey * ey + ez * ez;
               const bool in = (d2 <= r2) & (live[m] != 0);
               found[nfound] = m;
-              found_dot[nfound] = hx * static_cast<double>(hxs[m]) + hy * static_cast<double>(hys[m]) +
-                                  hz * static_cast<double>(hzs[m]);
               contacts += (in & (d2 < contact2)) ? 1 : 0;
               nfound += in ? 1 : 0;
             }
@@ -443,9 +441,11 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
             count += nfound;
             for (std::int32_t f = 0; f < nfound; ++f) {
               const std::int32_t m = found[f];
-              acc += found_dot[f];
+              const double dot = hx * static_cast<double>(hxs[m]) + hy * static_cast<double>(hys[m]) +
+                                 hz * static_cast<double>(hzs[m]);
+              acc += dot;
               if constexpr (decltype(both)::value) {
-                align[m] += found_dot[f];
+                align[m] += dot;
                 ++links[m];
               }
               if (parallel) {
@@ -494,6 +494,7 @@ void SwarmMetrics::Reduce(const SwarmState& state, std::size_t block) {
     if (state.failed[i]) continue;
     const auto k = static_cast<std::size_t>(slot_[i]);
     const std::int32_t links = links_[k];
+    links_[k] = 0;  // (now the component sizes, counted from 0)
     const double align = align_[k];
     sums.order += links > 0 ? align / links : 1.0;  // a UAV without neighbours counts 1 (SwarmLab)
     sums.corr += align;
@@ -564,8 +565,7 @@ void SwarmMetrics::Observe(ThreadPool& pool, const SwarmState& state, const UavG
   // (read) now counts each root's component
   std::int32_t components = 0;
   std::int32_t smallest = 0;
-  std::int32_t* size = links_.data();
-  for (std::size_t k = 0; k < n; ++k) size[k] = 0;
+  std::int32_t* size = links_.data();  // (zeroed at every flying UAV's slot by Reduce)
   for (std::size_t k = 0; k < n; ++k) {
     if (live_[k]) ++size[static_cast<std::size_t>(FindRoot(parent_.data(), static_cast<std::int32_t>(k)))];
   }
