@@ -111,6 +111,8 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
     throw std::invalid_argument("sim.max_time / sim.dt: at most 2^31 - 1 steps");
   }
   stages_ = std::make_unique<Stages>(world, threads);
+  // the swarm metrics' neighbour pairs, found by the contact sweep where it can
+  stages_->grid.ListNeighbours(SwarmMetricParamsOf(world_).neighbour_range_m);
   controller_->Init(world_);
 }
 
@@ -126,7 +128,10 @@ const std::vector<std::uint8_t>& Simulation::following() const { return stages_-
 const std::vector<std::int32_t>& Simulation::leaders() const { return stages_->state.leader; }
 const StepSummary& Simulation::last_summary() const { return stages_->observer.summary(); }
 const std::vector<Event>& Simulation::events() const { return stages_->observer.events(); }
-void Simulation::set_swarm_metrics(bool on) { stages_->observer.set_swarm_metrics(on); }
+void Simulation::set_swarm_metrics(bool on) {
+  stages_->observer.set_swarm_metrics(on);
+  stages_->grid.ListNeighbours(on ? SwarmMetricParamsOf(world_).neighbour_range_m : 0.0);
+}
 bool Simulation::MissionAccomplished() const { return stages_->observer.MissionAccomplished(stages_->state); }
 
 void Simulation::Step() {

@@ -483,6 +483,48 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
   out.contacts += contacts;
 }
 
+void SwarmMetrics::ListedPairs(const SwarmState& state, const UavGrid& grid, StripeSums& out) {
+  // the pair sweep's work from the pairs the contact sweep listed (one
+  // thread, every pair within the range once, in the cell order of Sweep: each
+  // UAV's sums grow in the same order, so the same bits): flying ones only
+  const auto n = static_cast<std::size_t>(world_.count);
+  const double* xs = state.next_x.data();
+  const double* ys = state.next_y.data();
+  const double* zs = state.next_z.data();
+  const float* hxs = hx_.data();
+  const float* hys = hy_.data();
+  const float* hzs = hz_.data();
+  const std::uint8_t* live = live_.data();
+  double* align = align_.data();
+  std::int32_t* links = links_.data();
+  std::int32_t* parent = parent_.data();
+  const double contact2 = params_.contact_m * params_.contact_m;
+  std::fill(align, align + n, 0.0);
+  std::fill(links, links + n, 0);
+  std::int64_t contacts = 0;
+  for (const std::uint64_t p : grid.sweep(0).neighbours) {
+    const auto k = static_cast<std::int32_t>(p >> 32);
+    const auto m = static_cast<std::int32_t>(p & 0xffffffffu);
+    if (!(live[k] & live[m])) continue;
+    const double hx = hxs[k], hy = hys[k], hz = hzs[k];
+    const double dot =
+        hx * static_cast<double>(hxs[m]) + hy * static_cast<double>(hys[m]) + hz * static_cast<double>(hzs[m]);
+    align[k] += dot;
+    align[m] += dot;
+    ++links[k];
+    ++links[m];
+    const double ex = xs[m] - xs[k];
+    const double ey = ys[m] - ys[k];
+    const double ez = zs[m] - zs[k];
+    contacts += ex * ex + ey * ey + ez * ez < contact2 ? 1 : 0;
+    std::int32_t a = k, b = m;
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    while (parent[b] != b) b = parent[b] = parent[parent[b]];
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  out.contacts += contacts;
+}
+
 void SwarmMetrics::Reduce(const SwarmState& state, std::size_t block) {
   // per flying UAV, in id order: its alignment with its neighbours (the sums
   // of the sweep, at its slot)
@@ -543,9 +585,13 @@ void SwarmMetrics::Observe(ThreadPool& pool, const SwarmState& state, const UavG
   });
   const GridFrame& frame = grid.frame();
   const std::int64_t rows = std::int64_t{frame.dims(1)} * frame.dims(2);
-  pool.ForThreads(rows, parallel ? 1 : rows + 1, [&](std::int64_t first, std::int64_t last, int thread) {
-    Sweep(state, grid, first, last, parallel, stripes_[static_cast<std::size_t>(thread)]);
-  });
+  if (grid.listed()) {
+    ListedPairs(state, grid, stripes_[0]);
+  } else {
+    pool.ForThreads(rows, parallel ? 1 : rows + 1, [&](std::int64_t first, std::int64_t last, int thread) {
+      Sweep(state, grid, first, last, parallel, stripes_[static_cast<std::size_t>(thread)]);
+    });
+  }
   pool.ForThreads(blocks, per_thread, [&](std::int64_t first, std::int64_t last, int) {
     for (auto b = static_cast<std::size_t>(first); b < static_cast<std::size_t>(last); ++b) Reduce(state, b);
   });

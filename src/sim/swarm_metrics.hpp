@@ -100,6 +100,7 @@ class SwarmMetrics {
   void Headings(const SwarmState& state, std::size_t block);
   void Sweep(const SwarmState& state, const UavGrid& grid, std::int64_t first_row, std::int64_t last_row,
              bool parallel, StripeSums& out);
+  void ListedPairs(const SwarmState& state, const UavGrid& grid, StripeSums& out);
   void Reduce(const SwarmState& state, std::size_t block);
   double Connectivity(const SwarmState& state, const UavGrid& grid, std::int32_t flying);
 

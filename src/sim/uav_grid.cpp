@@ -27,6 +27,8 @@ UavGrid::UavGrid(const World& world, int threads)
       sweep_(static_cast<std::size_t>(threads)) {
   grid_.Reserve(static_cast<std::size_t>(budget_), static_cast<std::size_t>(world.count));
   for (SweepThread& s : sweep_) s.touching.reserve(64);
+  // (the neighbour list of a swarm at about two neighbours a UAV; it grows once if more)
+  sweep_[0].neighbours.reserve(static_cast<std::size_t>(world.count) + 64);
 }
 
 void UavGrid::Plan() {
@@ -136,7 +138,13 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
   const std::int64_t rows = std::int64_t{dy} * dz;
   // threads only for a swarm worth it (the rows of an empty arena are cheap)
   const bool parallel = pool.ChunksFor(world_.count, ThreadPool::kMinPerThread) > 1;
+  // the neighbour pairs are listed on one thread only (their order is then the
+  // cell order), and only when every pair within the range is in adjacent cells
+  const bool list = !parallel && list_range_ > 0.0 && list_range_ * (1.0 + 1e-9) < cell_m_;
+  const double list2 = list ? list_range_ * list_range_ : -1.0;
+  listed_ = list;
   for (SweepThread& s : sweep_) {
+    s.neighbours.clear();
     s.touching.clear();
     s.min_sep2 = std::numeric_limits<double>::infinity();
   }
@@ -153,8 +161,11 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
     std::int32_t* close = hints.close_ids.data();
     double min_sep2 = s.min_sep2;  // over every candidate pair; only meaningful when <= r2
     // a pair within either distance (the rare case: kept out of the sweep's loop)
-    const double hit2 = see_uavs ? std::max(contact2, sense2) : contact2;
-    auto pair = [&](std::size_t i, std::size_t j, double d2) __attribute__((noinline)) {
+    const double hit2 = std::max(see_uavs ? std::max(contact2, sense2) : contact2, list2);
+    auto pair = [&](std::int32_t at, std::int32_t k, double d2) __attribute__((noinline)) {
+      if (d2 <= list2) s.neighbours.push_back(static_cast<std::uint64_t>(at) << 32 | static_cast<std::uint32_t>(k));
+      const auto i = static_cast<std::size_t>(ids[at]);
+      const auto j = static_cast<std::size_t>(ids[k]);
       // the rare cases: a contact, or a UAV the other's sensors can see
       if (d2 < contact2) s.touching.push_back(static_cast<std::uint64_t>(std::min(i, j)) * n + std::max(i, j));
       if (see_uavs && d2 <= sense2) {
@@ -178,7 +189,7 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
         const double d2 = ex * ex + ey * ey + ez * ez;
         min_sep2 = std::min(min_sep2, d2);
         if (d2 <= hit2) {  // pair() tells a contact from a UAV in sight
-          pair(static_cast<std::size_t>(ids[at]), static_cast<std::size_t>(ids[k]), d2);
+          pair(at, k, d2);
         }
       }
     };

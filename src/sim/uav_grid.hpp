@@ -31,6 +31,12 @@ class UavGrid {
   // Needs the cell-order positions Build left in state.next_x, y, z.
   void SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints& hints);
 
+  // With a range > 0 narrower than the cells, a one-thread sweep also lists
+  // every pair within it (the swarm metrics' neighbour pairs: sweep(0).neighbours,
+  // listed() true); 0: no list.
+  void ListNeighbours(double range) { list_range_ = range; }
+  bool listed() const { return listed_; }
+
   // Calls fn(j) for every UAV j != i whose centre is within `radius` of UAV i
   // (at state.x, y, z: the positions of the last Build).
   template <class Fn>
@@ -39,6 +45,9 @@ class UavGrid {
   // what one thread's share of the pair sweep found
   struct alignas(64) SweepThread {
     std::vector<std::uint64_t> touching;  // pairs i * count + j (i < j) in contact
+    // pairs of slots (k << 32 | m, k < m) within the listed range, k ascending
+    // and then m: the cell order of the sweep
+    std::vector<std::uint64_t> neighbours;
     double min_sep2 = 0.0;                // m^2, over every candidate pair; meaningful only <= uav_cell_m^2
     double seconds = 0.0;                 // since the start
   };
@@ -60,6 +69,8 @@ class UavGrid {
   // dense over the swarm's bounding box (inv_cell 0 for an axis that is not divided)
   GridFrame frame_;
   double cell_m_ = 1.0;                   // m, at least uav_cell_m
+  double list_range_ = 0.0;               // m, the pairs SweepPairs lists (0: none)
+  bool listed_ = false;                   // the last sweep listed them
   std::int64_t budget_ = 0;               // most cells
   Vec3 swarm_lo_, swarm_hi_;              // m, bounding box of the positions
   CellGrid grid_;                         // UAV ids by cell

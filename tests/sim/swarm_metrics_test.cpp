@@ -40,7 +40,10 @@ struct Uav {
 
 // One step's swarm metrics of a hand-made configuration: the previous
 // positions are p - v dt.
-SwarmFigures Measure(const World& world, const std::vector<Uav>& uavs, int threads = 1, std::int64_t box_contacts = 0) {
+// (listed: the neighbour pairs from the contact sweep's list, as a one-thread
+// flight finds them, instead of the metrics' own pair sweep)
+SwarmFigures Measure(const World& world, const std::vector<Uav>& uavs, int threads = 1, std::int64_t box_contacts = 0,
+                     bool listed = false) {
   SwarmState state(world);
   const double dt = world.def.sim.dt;
   for (std::size_t i = 0; i < uavs.size(); ++i) {
@@ -59,6 +62,12 @@ SwarmFigures Measure(const World& world, const std::vector<Uav>& uavs, int threa
   ThreadPool pool(threads);
   UavGrid grid(world, pool.size());
   grid.Build(state, 0);
+  if (listed) {
+    SensingHints hints(uavs.size());
+    grid.ListNeighbours(SwarmMetricParamsOf(world).neighbour_range_m);
+    grid.SweepPairs(pool, state, hints);
+    EXPECT_TRUE(grid.listed());
+  }
   metrics.Observe(pool, state, grid, 1, box_contacts);
   return metrics.step_values();
 }
@@ -423,6 +432,7 @@ TEST(SwarmMetrics, GridMatchesAllPairsOnFiveHundredUavs) {
   // the same bits on three threads
   const SwarmFigures three = Measure(world, uavs, 3);
   EXPECT_EQ(std::memcmp(&three, &got, sizeof got), 0);
+
 }
 
 TEST(SwarmMetrics, PairSweepBeyondACellAndAcrossThreadsMatchesAllPairs) {
@@ -462,6 +472,32 @@ TEST(SwarmMetrics, PairSweepBeyondACellAndAcrossThreadsMatchesAllPairs) {
       EXPECT_EQ(std::memcmp(&more, &got, sizeof got), 0) << threads << " threads, spacing " << c.spacing;
     }
   }
+}
+
+TEST(SwarmMetrics, ContactSweepsListMatchesThePairSweep) {
+  // a neighbour range narrower than the cells (spacing 0.5 m: 0.75 m; cells
+  // of at least 1 m): a one-thread flight takes the neighbour pairs from the
+  // contact sweep's list; the same bits as the metrics' own sweep
+  WorldDef def = HandWorld(600);
+  def.swarm.spacing = 0.5;
+  def.arena = {{-10, -10, 0}, {10, 10, 3}};
+  const World world = BuildWorld(def);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Uav> uavs(600);
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    uavs[i].p = {-10 + 20 * u(rng), -10 + 20 * u(rng), 3 * u(rng)};
+    uavs[i].v = i % 9 == 0 ? Vec3{0, 0, 0} : Vec3{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+    uavs[i].failed = i % 19 == 0;
+  }
+  for (std::size_t i = 1; i < 60; i += 11) uavs[i + 1].p = uavs[i].p + Vec3{0.1, 0.05, 0};
+  const SwarmFigures want = AllPairs(world, uavs);
+  const SwarmFigures got = Measure(world, uavs);
+  const SwarmFigures listed = Measure(world, uavs, 1, 0, true);
+  EXPECT_GT(want.phi_coll, 0.0);
+  EXPECT_NEAR(got.order, want.order, 1e-6);
+  EXPECT_EQ(got.phi_cluster, want.phi_cluster);
+  EXPECT_EQ(std::memcmp(&listed, &got, sizeof got), 0);
 }
 
 TEST(SwarmMetrics, ObserverReportsThemAndTheFlightIsTheSame) {
