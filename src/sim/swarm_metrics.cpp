@@ -502,7 +502,9 @@ void SwarmMetrics::ListedPairs(const SwarmState& state, const UavGrid& grid, Str
   std::fill(align, align + n, 0.0);
   std::fill(links, links + n, 0);
   std::int64_t contacts = 0;
-  for (const std::uint64_t p : grid.sweep(0).neighbours) {
+  const UavGrid::SweepThread& sweep = grid.sweep(0);
+  for (std::size_t q = 0; q < sweep.neighbour_count; ++q) {
+    const std::uint64_t p = sweep.neighbours[q];
     const auto k = static_cast<std::int32_t>(p >> 32);
     const auto m = static_cast<std::int32_t>(p & 0xffffffffu);
     if (!(live[k] & live[m])) continue;

@@ -28,7 +28,7 @@ UavGrid::UavGrid(const World& world, int threads)
   grid_.Reserve(static_cast<std::size_t>(budget_), static_cast<std::size_t>(world.count));
   for (SweepThread& s : sweep_) s.touching.reserve(64);
   // (the neighbour list of a swarm at about two neighbours a UAV; it grows once if more)
-  sweep_[0].neighbours.reserve(static_cast<std::size_t>(world.count) + 64);
+  sweep_[0].neighbours.resize(static_cast<std::size_t>(world.count) + 64);
 }
 
 void UavGrid::Plan() {
@@ -144,7 +144,7 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
   const double list2 = list ? list_range_ * list_range_ : -1.0;
   listed_ = list;
   for (SweepThread& s : sweep_) {
-    s.neighbours.clear();
+    s.neighbour_count = 0;
     s.touching.clear();
     s.min_sep2 = std::numeric_limits<double>::infinity();
   }
@@ -161,9 +161,8 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
     std::int32_t* close = hints.close_ids.data();
     double min_sep2 = s.min_sep2;  // over every candidate pair; only meaningful when <= r2
     // a pair within either distance (the rare case: kept out of the sweep's loop)
-    const double hit2 = std::max(see_uavs ? std::max(contact2, sense2) : contact2, list2);
+    const double hit2 = see_uavs ? std::max(contact2, sense2) : contact2;
     auto pair = [&](std::int32_t at, std::int32_t k, double d2) __attribute__((noinline)) {
-      if (d2 <= list2) s.neighbours.push_back(static_cast<std::uint64_t>(at) << 32 | static_cast<std::uint32_t>(k));
       const auto i = static_cast<std::size_t>(ids[at]);
       const auto j = static_cast<std::size_t>(ids[k]);
       // the rare cases: a contact, or a UAV the other's sensors can see
@@ -191,6 +190,28 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
         if (d2 <= hit2) {  // pair() tells a contact from a UAV in sight
           pair(at, k, d2);
         }
+      }
+    };
+    // the same, listing the pairs within the neighbour range (branch-free:
+    // every candidate is written, the count moves on for those in range)
+    std::size_t listed = 0;
+    auto visit_list = [&](std::int32_t at, std::int32_t from, std::int32_t to) __attribute__((always_inline)) {
+      const double px = xs[at];
+      const double py = ys[at];
+      const double pz = zs[at];
+      const auto room = listed + static_cast<std::size_t>(to - from);
+      if (room > s.neighbours.size()) s.neighbours.resize(std::max(room, 2 * s.neighbours.size()));
+      std::uint64_t* out = s.neighbours.data();
+      const std::uint64_t first = static_cast<std::uint64_t>(at) << 32;
+      for (std::int32_t k = from; k < to; ++k) {
+        const double ex = xs[k] - px;
+        const double ey = ys[k] - py;
+        const double ez = zs[k] - pz;
+        const double d2 = ex * ex + ey * ey + ez * ez;
+        min_sep2 = std::min(min_sep2, d2);
+        out[listed] = first | static_cast<std::uint32_t>(k);
+        listed += d2 <= list2 ? 1 : 0;
+        if (d2 <= hit2) pair(at, k, d2);
       }
     };
     for (std::int64_t row = first_row; row < last_row; ++row) {
@@ -222,13 +243,21 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
         if (z + 1 < dz) {
           for (std::int32_t yy = std::max(y - 1, 0); yy <= std::min(y + 1, dy - 1); ++yy) add_row(z + 1, yy);
         }
-        for (std::int32_t k = a; k < b; ++k) {
-          visit(k, k + 1, b);
-          for (int r = 0; r < runs; ++r) visit(k, run_from[r], run_to[r]);
+        if (list) {
+          for (std::int32_t k = a; k < b; ++k) {
+            visit_list(k, k + 1, b);
+            for (int r = 0; r < runs; ++r) visit_list(k, run_from[r], run_to[r]);
+          }
+        } else {
+          for (std::int32_t k = a; k < b; ++k) {
+            visit(k, k + 1, b);
+            for (int r = 0; r < runs; ++r) visit(k, run_from[r], run_to[r]);
+          }
         }
       }
     }
     s.min_sep2 = min_sep2;
+    s.neighbour_count = listed;
     s.seconds += Seconds(t0, Clock::now());
   });
 }

@@ -33,6 +33,7 @@ class UavGrid {
 
   // With a range > 0 narrower than the cells, a one-thread sweep also lists
   // every pair within it (the swarm metrics' neighbour pairs: sweep(0).neighbours,
+  // the first sweep(0).neighbour_count;
   // listed() true); 0: no list.
   void ListNeighbours(double range) { list_range_ = range; }
   bool listed() const { return listed_; }
@@ -46,8 +47,9 @@ class UavGrid {
   struct alignas(64) SweepThread {
     std::vector<std::uint64_t> touching;  // pairs i * count + j (i < j) in contact
     // pairs of slots (k << 32 | m, k < m) within the listed range, k ascending
-    // and then m: the cell order of the sweep
+    // and then m: the cell order of the sweep; the first neighbour_count
     std::vector<std::uint64_t> neighbours;
+    std::size_t neighbour_count = 0;
     double min_sep2 = 0.0;                // m^2, over every candidate pair; meaningful only <= uav_cell_m^2
     double seconds = 0.0;                 // since the start
   };
