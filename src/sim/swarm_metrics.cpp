@@ -220,13 +220,11 @@ SwarmMetrics::SwarmMetrics(const World& world) : world_(world), params_(SwarmMet
     prev_z_[i] = s.z;
   }
   slot_.assign(n, 0);
-  hx_.assign(n, 0.0f);
-  hy_.assign(n, 0.0f);
-  hz_.assign(n, 0.0f);
-  live_.assign(n, 0);
+  heading_.assign(n, Heading{0.0f, 0.0f, 0.0f, 0});
   links_.assign(n, 0);
   align_.assign(n, 0.0);
   parent_.resize(n);
+  size_.assign(n, 1);
   blocks_.resize((n + kSwarmBlock - 1) / kSwarmBlock);
 }
 
@@ -237,10 +235,14 @@ void SwarmMetrics::SetPrevious(const SwarmState& state) {
 }
 
 void SwarmMetrics::Slots(const UavGrid& grid, std::size_t first, std::size_t last) {
-  // each UAV's slot in the grid's cell order
+  // each UAV's slot in the grid's cell order; every slot its own root
   const std::int32_t* ids = grid.ids();
   std::int32_t* slot = slot_.data();
-  for (std::size_t k = first; k < last; ++k) slot[static_cast<std::size_t>(ids[k])] = static_cast<std::int32_t>(k);
+  std::int32_t* parent = parent_.data();
+  for (std::size_t k = first; k < last; ++k) {
+    slot[static_cast<std::size_t>(ids[k])] = static_cast<std::int32_t>(k);
+    parent[k] = static_cast<std::int32_t>(k);  // the union-find's leaves
+  }
 }
 
 void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
@@ -254,7 +256,6 @@ void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
   BlockSums sums;
   for (std::size_t i = begin; i < end; ++i) {
     const auto k = static_cast<std::size_t>(slot_[i]);
-    parent_[k] = static_cast<std::int32_t>(k);
     const double x = state.x[i], y = state.y[i], z = state.z[i];
     const double vx = (x - prev_x_[i]) * inv_dt;
     const double vy = (y - prev_y_[i]) * inv_dt;
@@ -275,10 +276,7 @@ void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
       sums.wall += DistanceOutside(params_.inside, {x, y, z});
       ++sums.flying;
     }
-    hx_[k] = hx;
-    hy_[k] = hy;
-    hz_[k] = hz;
-    live_[k] = flying ? 1 : 0;
+    heading_[k] = {hx, hy, hz, flying ? 1u : 0u};
   }
   blocks_[block] = sums;
 }
@@ -322,10 +320,7 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
   const double* xs = state.next_x.data();
   const double* ys = state.next_y.data();
   const double* zs = state.next_z.data();
-  const float* hxs = hx_.data();
-  const float* hys = hy_.data();
-  const float* hzs = hz_.data();
-  const std::uint8_t* live = live_.data();
+  const Heading* h = heading_.data();
   double* align = align_.data();
   std::int32_t* links = links_.data();
   std::int32_t* parent = parent_.data();
@@ -370,9 +365,9 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
     for (std::int32_t x = 0; x < dx; ++x) {
       const std::size_t c = base + static_cast<std::size_t>(x);
       for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
-        if (!live[k]) continue;
+        if (!h[k].live) continue;
         const double px = xs[k], py = ys[k], pz = zs[k];
-        const double hx = hxs[k], hy = hys[k], hz = hzs[k];
+        const double hx = h[k].x, hy = h[k].y, hz = h[k].z;
         for_runs(x, y, z, [&](std::int32_t from, std::int32_t to, std::int64_t run_row) {
           if (run_row < first_row || run_row >= last_row) return;
           for (std::int32_t m = from; m < to; ++m) {
@@ -380,9 +375,9 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
             const double ey = ys[m] - py;
             const double ez = zs[m] - pz;
             const double d2 = ex * ex + ey * ey + ez * ez;
-            const bool in = (d2 <= r2) & (live[m] != 0);
-            const double dot = hx * static_cast<double>(hxs[m]) + hy * static_cast<double>(hys[m]) +
-                               hz * static_cast<double>(hzs[m]);
+            const bool in = (d2 <= r2) & (h[m].live != 0);
+            const double dot = hx * static_cast<double>(h[m].x) + hy * static_cast<double>(h[m].y) +
+                               hz * static_cast<double>(h[m].z);
             align[m] += in ? dot : 0.0;
             links[m] += in ? 1 : 0;
           }
@@ -414,9 +409,9 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
         run_in[runs++] = run_row < last_row;
       });
       for (std::int32_t k = a; k < b; ++k) {
-        if (!live[k]) continue;
+        if (!h[k].live) continue;
         const double px = xs[k], py = ys[k], pz = zs[k];
-        const double hx = hxs[k], hy = hys[k], hz = hzs[k];
+        const double hx = h[k].x, hy = h[k].y, hz = h[k].z;
         double acc = align[k];  // the neighbours before k, already in
         std::int32_t count = links[k];
         std::int32_t root = -1;  // k's root (one thread: kept as it changes)
@@ -432,7 +427,7 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
               const double ey = ys[m] - py;
               const double ez = zs[m] - pz;
               const double d2 = ex * ex + ey * ey + ez * ez;
-              const bool in = (d2 <= r2) & (live[m] != 0);
+              const bool in = (d2 <= r2) & (h[m].live != 0);
               found[nfound] = m;
               contacts += (in & (d2 < contact2)) ? 1 : 0;
               nfound += in ? 1 : 0;
@@ -441,8 +436,8 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
             count += nfound;
             for (std::int32_t f = 0; f < nfound; ++f) {
               const std::int32_t m = found[f];
-              const double dot = hx * static_cast<double>(hxs[m]) + hy * static_cast<double>(hys[m]) +
-                                 hz * static_cast<double>(hzs[m]);
+              const double dot = hx * static_cast<double>(h[m].x) + hy * static_cast<double>(h[m].y) +
+                                 hz * static_cast<double>(h[m].z);
               acc += dot;
               if constexpr (decltype(both)::value) {
                 align[m] += dot;
@@ -491,26 +486,25 @@ void SwarmMetrics::ListedPairs(const SwarmState& state, const UavGrid& grid, Str
   const double* xs = state.next_x.data();
   const double* ys = state.next_y.data();
   const double* zs = state.next_z.data();
-  const float* hxs = hx_.data();
-  const float* hys = hy_.data();
-  const float* hzs = hz_.data();
-  const std::uint8_t* live = live_.data();
+  const Heading* h = heading_.data();
   double* align = align_.data();
   std::int32_t* links = links_.data();
   std::int32_t* parent = parent_.data();
   const double contact2 = params_.contact_m * params_.contact_m;
   std::fill(align, align + n, 0.0);
   std::fill(links, links + n, 0);
+  std::int32_t* size = size_.data();
+  std::fill(size, size + n, 1);
   std::int64_t contacts = 0;
   const UavGrid::SweepThread& sweep = grid.sweep(0);
   for (std::size_t q = 0; q < sweep.neighbour_count; ++q) {
     const std::uint64_t p = sweep.neighbours[q];
     const auto k = static_cast<std::int32_t>(p >> 32);
     const auto m = static_cast<std::int32_t>(p & 0xffffffffu);
-    if (!(live[k] & live[m])) continue;
-    const double hx = hxs[k], hy = hys[k], hz = hzs[k];
+    if (!(h[k].live & h[m].live)) continue;
+    const double hx = h[k].x, hy = h[k].y, hz = h[k].z;
     const double dot =
-        hx * static_cast<double>(hxs[m]) + hy * static_cast<double>(hys[m]) + hz * static_cast<double>(hzs[m]);
+        hx * static_cast<double>(h[m].x) + hy * static_cast<double>(h[m].y) + hz * static_cast<double>(h[m].z);
     align[k] += dot;
     align[m] += dot;
     ++links[k];
@@ -522,7 +516,11 @@ void SwarmMetrics::ListedPairs(const SwarmState& state, const UavGrid& grid, Str
     std::int32_t a = k, b = m;
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     while (parent[b] != b) b = parent[b] = parent[parent[b]];
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    if (a != b) {
+      const std::int32_t lo = std::min(a, b), hi = std::max(a, b);
+      parent[hi] = lo;
+      size[lo] += size[hi];
+    }
   }
   out.contacts += contacts;
 }
@@ -609,16 +607,21 @@ void SwarmMetrics::Observe(ThreadPool& pool, const SwarmState& state, const UavG
   }
   std::int64_t contacts = 0;
   for (const StripeSums& s : stripes_) contacts += s.contacts;
-  // components and their sizes (serial: a find a UAV), over slots; links_
-  // (read) now counts each root's component
+  // components and their sizes, over slots: from the sizes the listed pairs'
+  // unions kept (a pass over the roots), or by a find a UAV (serial), links_
+  // (read) then counting each root's component
   std::int32_t components = 0;
   std::int32_t smallest = 0;
-  std::int32_t* size = links_.data();  // (zeroed at every flying UAV's slot by Reduce)
-  for (std::size_t k = 0; k < n; ++k) {
-    if (live_[k]) ++size[static_cast<std::size_t>(FindRoot(parent_.data(), static_cast<std::int32_t>(k)))];
+  const std::int32_t* size = size_.data();
+  if (!grid.listed()) {
+    std::int32_t* counted = links_.data();  // (zeroed at every flying UAV's slot by Reduce)
+    for (std::size_t k = 0; k < n; ++k) {
+      if (heading_[k].live) ++counted[static_cast<std::size_t>(FindRoot(parent_.data(), static_cast<std::int32_t>(k)))];
+    }
+    size = counted;
   }
   for (std::size_t k = 0; k < n; ++k) {
-    if (!live_[k] || parent_[k] != static_cast<std::int32_t>(k)) continue;
+    if (!heading_[k].live || parent_[k] != static_cast<std::int32_t>(k)) continue;
     ++components;
     smallest = components == 1 ? size[k] : std::min(smallest, size[k]);
   }

@@ -109,11 +109,15 @@ class SwarmMetrics {
   std::vector<double> prev_x_, prev_y_, prev_z_;  // m, per UAV: the positions of the last step
   std::vector<std::int32_t> slot_;                // per UAV: its slot in the grid's cell order
   // per slot (the grid's cell order, so that a run of cells is a run of memory):
-  std::vector<float> hx_, hy_, hz_;               // unit velocity over the last step (0: still or failed)
-  std::vector<std::uint8_t> live_;                // 1: flying
+  struct Heading {
+    float x, y, z;       // unit velocity over the last step (0: still or failed)
+    std::uint32_t live;  // 1: flying
+  };
+  std::vector<Heading> heading_;                  // (one 16-byte load a neighbour)
   std::vector<std::int32_t> links_;               // neighbours; then, per root, the component's size
   std::vector<double> align_;                     // Σ_j v̂_i · v̂_j over the neighbours, in slot order
   std::vector<std::int32_t> parent_;              // union-find forest of the neighbour graph (root: the least slot)
+  std::vector<std::int32_t> size_;                // listed pairs: per root, its component's size
   std::vector<BlockSums> blocks_;
   std::vector<StripeSums> stripes_;               // one per thread
   // λ2 of the last estimate, held between estimates while the graph stays connected
