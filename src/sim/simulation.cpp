@@ -112,7 +112,8 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   }
   stages_ = std::make_unique<Stages>(world, threads);
   // the swarm metrics' neighbour pairs, found by the contact sweep where it can
-  stages_->grid.ListNeighbours(SwarmMetricParamsOf(world_).neighbour_range_m);
+  const SwarmMetricParams p = SwarmMetricParamsOf(world_);
+  stages_->grid.ListNeighbours(p.neighbour_range_m, p.contact_m);
   controller_->Init(world_);
 }
 
@@ -130,7 +131,8 @@ const StepSummary& Simulation::last_summary() const { return stages_->observer.s
 const std::vector<Event>& Simulation::events() const { return stages_->observer.events(); }
 void Simulation::set_swarm_metrics(bool on) {
   stages_->observer.set_swarm_metrics(on);
-  stages_->grid.ListNeighbours(on ? SwarmMetricParamsOf(world_).neighbour_range_m : 0.0);
+  const SwarmMetricParams p = SwarmMetricParamsOf(world_);
+  stages_->grid.ListNeighbours(on ? p.neighbour_range_m : 0.0, p.contact_m);
 }
 bool Simulation::MissionAccomplished() const { return stages_->observer.MissionAccomplished(stages_->state); }
 

@@ -478,19 +478,15 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
   out.contacts += contacts;
 }
 
-void SwarmMetrics::ListedPairs(const SwarmState& state, const UavGrid& grid, StripeSums& out) {
+void SwarmMetrics::ListedPairs(const SwarmState& /*state*/, const UavGrid& grid, StripeSums& out) {
   // the pair sweep's work from the pairs the contact sweep listed (one
   // thread, every pair within the range once, in the cell order of Sweep: each
   // UAV's sums grow in the same order, so the same bits): flying ones only
   const auto n = static_cast<std::size_t>(world_.count);
-  const double* xs = state.next_x.data();
-  const double* ys = state.next_y.data();
-  const double* zs = state.next_z.data();
   const Heading* h = heading_.data();
   double* align = align_.data();
   std::int32_t* links = links_.data();
   std::int32_t* parent = parent_.data();
-  const double contact2 = params_.contact_m * params_.contact_m;
   std::fill(align, align + n, 0.0);
   std::fill(links, links + n, 0);
   std::int32_t* size = size_.data();
@@ -500,7 +496,7 @@ void SwarmMetrics::ListedPairs(const SwarmState& state, const UavGrid& grid, Str
   for (std::size_t q = 0; q < sweep.neighbour_count; ++q) {
     const std::uint64_t p = sweep.neighbours[q];
     const auto k = static_cast<std::int32_t>(p >> 32);
-    const auto m = static_cast<std::int32_t>(p & 0xffffffffu);
+    const auto m = static_cast<std::int32_t>(p & 0x7fffffffu);
     if (!(h[k].live & h[m].live)) continue;
     const double hx = h[k].x, hy = h[k].y, hz = h[k].z;
     const double dot =
@@ -509,10 +505,7 @@ void SwarmMetrics::ListedPairs(const SwarmState& state, const UavGrid& grid, Str
     align[m] += dot;
     ++links[k];
     ++links[m];
-    const double ex = xs[m] - xs[k];
-    const double ey = ys[m] - ys[k];
-    const double ez = zs[m] - zs[k];
-    contacts += ex * ex + ey * ey + ez * ez < contact2 ? 1 : 0;
+    contacts += static_cast<std::int64_t>(p >> 31 & 1u);  // (flagged by the sweep: closer than contact_m)
     std::int32_t a = k, b = m;
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     while (parent[b] != b) b = parent[b] = parent[parent[b]];

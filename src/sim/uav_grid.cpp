@@ -15,6 +15,8 @@ namespace {
 constexpr std::int64_t kMinUavCells = 1024;
 constexpr std::int64_t kUavCellsPerUav = 2;
 constexpr std::int64_t kBoxRefresh = 16;
+// a listed neighbour pair in contact (slots are under 2^31)
+constexpr std::uint32_t kListedContact = 0x80000000u;
 
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point from, Clock::time_point to) { return std::chrono::duration<double>(to - from).count(); }
@@ -142,6 +144,7 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
   // cell order), and only when every pair within the range is in adjacent cells
   const bool list = !parallel && list_range_ > 0.0 && list_range_ * (1.0 + 1e-9) < cell_m_;
   const double list2 = list ? list_range_ * list_range_ : -1.0;
+  const double list_contact2 = list_contact_ * list_contact_;
   listed_ = list;
   for (SweepThread& s : sweep_) {
     s.neighbour_count = 0;
@@ -209,7 +212,7 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
         const double ez = zs[k] - pz;
         const double d2 = ex * ex + ey * ey + ez * ez;
         min_sep2 = std::min(min_sep2, d2);
-        out[listed] = first | static_cast<std::uint32_t>(k);
+        out[listed] = first | static_cast<std::uint32_t>(k) | (d2 < list_contact2 ? kListedContact : 0u);
         listed += d2 <= list2 ? 1 : 0;
         if (d2 <= hit2) pair(at, k, d2);
       }
