@@ -111,6 +111,9 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
     throw std::invalid_argument("sim.max_time / sim.dt: at most 2^31 - 1 steps");
   }
   stages_ = std::make_unique<Stages>(world, threads);
+  // the swarm metrics' neighbour pairs, found by the contact sweep where it can
+  const SwarmMetricParams p = SwarmMetricParamsOf(world_);
+  stages_->grid.ListNeighbours(p.neighbour_range_m, p.contact_m);
   controller_->Init(world_);
 }
 
@@ -126,6 +129,11 @@ const std::vector<std::uint8_t>& Simulation::following() const { return stages_-
 const std::vector<std::int32_t>& Simulation::leaders() const { return stages_->state.leader; }
 const StepSummary& Simulation::last_summary() const { return stages_->observer.summary(); }
 const std::vector<Event>& Simulation::events() const { return stages_->observer.events(); }
+void Simulation::set_swarm_metrics(bool on) {
+  stages_->observer.set_swarm_metrics(on);
+  const SwarmMetricParams p = SwarmMetricParamsOf(world_);
+  stages_->grid.ListNeighbours(on ? p.neighbour_range_m : 0.0, p.contact_m);
+}
 bool Simulation::MissionAccomplished() const { return stages_->observer.MissionAccomplished(stages_->state); }
 
 void Simulation::Step() {
@@ -162,6 +170,7 @@ void Simulation::Step() {
   total.radio = s.radio.seconds();
   for (int t = 0; t < s.grid.threads(); ++t) total.metrics += s.grid.sweep(t).seconds;
   total.metrics += s.observer.seconds();
+  total.swarm = s.observer.swarm_seconds();
   phase_total_ = total;
 }
 

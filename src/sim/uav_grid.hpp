@@ -31,6 +31,17 @@ class UavGrid {
   // Needs the cell-order positions Build left in state.next_x, y, z.
   void SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints& hints);
 
+  // With a range > 0 narrower than the cells, a one-thread sweep also lists
+  // every pair within it (the swarm metrics' neighbour pairs: sweep(0).neighbours,
+  // the first sweep(0).neighbour_count;
+  // listed() true); 0: no list.
+  // Each listed pair is flagged (bit 31) when its centres are closer than `contact`.
+  void ListNeighbours(double range, double contact) {
+    list_range_ = range;
+    list_contact_ = contact;
+  }
+  bool listed() const { return listed_; }
+
   // Calls fn(j) for every UAV j != i whose centre is within `radius` of UAV i
   // (at state.x, y, z: the positions of the last Build).
   template <class Fn>
@@ -39,10 +50,22 @@ class UavGrid {
   // what one thread's share of the pair sweep found
   struct alignas(64) SweepThread {
     std::vector<std::uint64_t> touching;  // pairs i * count + j (i < j) in contact
+    // pairs of slots (k << 32 | contact << 31 | m, k < m) within the listed
+    // range, k ascending and then m: the cell order of the sweep; the first
+    // neighbour_count
+    std::vector<std::uint64_t> neighbours;
+    std::size_t neighbour_count = 0;
     double min_sep2 = 0.0;                // m^2, over every candidate pair; meaningful only <= uav_cell_m^2
     double seconds = 0.0;                 // since the start
   };
   const SweepThread& sweep(int thread) const { return sweep_[static_cast<std::size_t>(thread)]; }
+  // the grid of the last Build: its frame, and the UAV ids in cell order
+  // (cell c's are ids()[starts()[c]] .. ids()[starts()[c + 1] - 1], ascending;
+  // slot k's position is state.next_x, y, z[k] until the next step integrates)
+  const GridFrame& frame() const { return frame_; }
+  double cell_m() const { return cell_m_; }  // the cells' width (an axis of one cell: any width)
+  const std::int32_t* ids() const { return grid_.ids(); }
+  const std::int32_t* starts() const { return grid_.starts(); }
   int threads() const { return static_cast<int>(sweep_.size()); }
   double build_seconds() const { return build_seconds_; }
 
@@ -52,6 +75,10 @@ class UavGrid {
   const World& world_;
   // dense over the swarm's bounding box (inv_cell 0 for an axis that is not divided)
   GridFrame frame_;
+  double cell_m_ = 1.0;                   // m, at least uav_cell_m
+  double list_range_ = 0.0;               // m, the pairs SweepPairs lists (0: none)
+  double list_contact_ = 0.0;             // m, closer than this a listed pair is flagged
+  bool listed_ = false;                   // the last sweep listed them
   std::int64_t budget_ = 0;               // most cells
   Vec3 swarm_lo_, swarm_hi_;              // m, bounding box of the positions
   CellGrid grid_;                         // UAV ids by cell
