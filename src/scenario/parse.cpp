@@ -158,6 +158,20 @@ class Parser {
     }
   }
 
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, sim::TrajectoryFormat& out, const Tags&...) {
+    const std::string text = StringScalar(doc_, path, node);
+    if (text == "csv") {
+      out = sim::TrajectoryFormat::kCsv;
+    } else if (text == "hdf5") {
+      out = sim::TrajectoryFormat::kHdf5;
+    } else if (text == "none") {
+      out = sim::TrajectoryFormat::kNone;
+    } else {
+      doc_.FailNode(path, node, fmt::format("expected csv, hdf5 or none, got {}", Kind(node)));
+    }
+  }
+
   template <std::size_t N, class... Tags>
   void Read(const Path& path, const YAML::Node& node, std::array<double, N>& out, const Tags&... tags) {
     Numbers(path, node, out, N == 2 ? "[x, y]" : "", tags...);

@@ -32,6 +32,9 @@ class Writer {
       if constexpr (IsVector<T>::value && kHas<fields::OmitIfEmpty, Tags...>) {
         if (value.empty()) return;
       }
+      if constexpr (kHas<fields::OmitIfDefault, Tags...>) {
+        if (value == T{}) return;  // a run folder of the defaults keeps its bytes
+      }
       if (flow_) {
         if (!first_) out_ += ", ";
         first_ = false;
@@ -76,6 +79,9 @@ class Writer {
   void Inline(std::uint64_t v) { out_ += fmt::format("{}", v); }
   void Inline(const fields::FormatVersion&) { out_ += kFormatVersion; }
   void Inline(core::Side side) { out_ += side == core::Side::kLeft ? "left" : "right"; }
+  void Inline(sim::TrajectoryFormat format) {
+    out_ += format == sim::TrajectoryFormat::kCsv ? "csv" : (format == sim::TrajectoryFormat::kHdf5 ? "hdf5" : "none");
+  }
   void Inline(const Vec3& v) { out_ += fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
   void Inline(const std::array<double, 3>& v) { out_ += fmt::format("[{}, {}, {}]", v[0], v[1], v[2]); }
   void Inline(const std::string& text) {

@@ -256,6 +256,57 @@ TEST(ScenarioFaults, ErrorsNameTheKey) {
   }
 }
 
+TEST(ScenarioOutput, DefaultsAndTheSectionAreRead) {
+  const sim::WorldDef defaults = LoadScenarioText(kMinimal, "o.yaml");
+  EXPECT_EQ(defaults.output.every, 1);
+  EXPECT_EQ(defaults.output.trajectory, sim::TrajectoryFormat::kCsv);
+  EXPECT_TRUE(defaults.output.events);
+  const sim::WorldDef world =
+      LoadScenarioText(std::string(kMinimal) + "output: {every: 10, trajectory: hdf5, events: false}\n", "o.yaml");
+  EXPECT_EQ(world.output.every, 10);
+  EXPECT_EQ(world.output.trajectory, sim::TrajectoryFormat::kHdf5);
+  EXPECT_FALSE(world.output.events);
+  EXPECT_EQ(LoadScenarioText(std::string(kMinimal) + "output:\n  trajectory: none\n", "o.yaml").output.trajectory,
+            sim::TrajectoryFormat::kNone);
+  // --set like any other key
+  LoadOptions options;
+  options.overrides = {"output.every=25", "output.trajectory=none", "output.events=false"};
+  const sim::WorldDef set = LoadScenarioText(kMinimal, "o.yaml", options);
+  EXPECT_EQ(set.output.every, 25);
+  EXPECT_EQ(set.output.trajectory, sim::TrajectoryFormat::kNone);
+  EXPECT_FALSE(set.output.events);
+}
+
+TEST(ScenarioOutput, ErrorsNameTheKey) {
+  struct Case {
+    const char* output;
+    const char* what;
+  };
+  const Case cases[] = {
+      {"output: {every: 0}", "t.yaml:5:17: output.every: must be an integer in [1, 1000000000] (got 0)"},
+      {"output: {every: -3}", "t.yaml:5:17: output.every: must be an integer in [1, 1000000000] (got -3)"},
+      {"output: {every: 2.5}", "t.yaml:5:17: output.every: expected an integer, got '2.5'"},
+      {"output: {every: 10000000000}", "t.yaml:5:17: output.every: must be an integer in [1, 1000000000] (got 10000000000)"},
+      {"output: {trajectory: parquet}", "t.yaml:5:22: output.trajectory: expected csv, hdf5 or none, got 'parquet'"},
+      {"output: {trajectory: [csv]}", "t.yaml:5:22: output.trajectory: expected a string, got a list"},
+      {"output: {events: maybe}", "t.yaml:5:18: output.events: expected true or false, got 'maybe'"},
+      {"output: {event: true}", "t.yaml:5:10: output.event: unknown key (did you mean `events`?)"},
+      {"output: {every: }", "t.yaml:5:10: output.every: missing value (leave the key out to use the default)"},
+      {"output: csv", "t.yaml:5:9: output: expected a mapping of keys, got 'csv'"},
+  };
+  for (const Case& c : cases) {
+    const ScenarioError error = LoadError(std::string(kMinimal) + c.output + "\n");
+    EXPECT_EQ(std::string(error.what()), c.what) << c.output;
+  }
+  LoadOptions options;
+  options.overrides = {"output.every=0"};
+  EXPECT_EQ(std::string(LoadError(kMinimal, options).what()),
+            "--set:1:14: output.every: must be an integer in [1, 1000000000] (got 0)");
+  options.overrides = {"output.trajectory=h5"};
+  EXPECT_EQ(std::string(LoadError(kMinimal, options).what()),
+            "--set:1:19: output.trajectory: expected csv, hdf5 or none, got 'h5'");
+}
+
 TEST(ScenarioOverrides, SetReplacesValuesBeforeValidation) {
   LoadOptions options;
   options.overrides = {"swarm.count=15", "planner.weights=[1, 2, 3]", "sim.dt=0.01", "name=renamed",

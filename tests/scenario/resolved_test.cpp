@@ -46,6 +46,7 @@ void ExpectSameWorld(const sim::WorldDef& a, const sim::WorldDef& b) {
   }
   EXPECT_EQ(a.swarm.slot_tolerance, b.swarm.slot_tolerance);
   EXPECT_EQ(a.swarm.starts, b.swarm.starts);
+  EXPECT_EQ(a.output, b.output);
   EXPECT_EQ(a.mission.waypoints, b.mission.waypoints);
   ASSERT_EQ(a.mission.individual.size(), b.mission.individual.size());
   for (std::size_t i = 0; i < a.mission.individual.size(); ++i) {
@@ -183,6 +184,22 @@ TEST(ScenarioResolved, ShippedScenariosRoundTrip) {
     const std::string yaml = ResolvedYaml(world);
     ExpectSameWorld(world, LoadScenarioText(yaml, "resolved.yaml"));
   }
+}
+
+TEST(ScenarioResolved, OutputIsWrittenOnlyWhenNotTheDefaults) {
+  constexpr const char* kBase =
+      "format: triflock/1\n"
+      "arena: {min: [-5, -5, 0], max: [15, 5, 3]}\n"
+      "swarm: {count: 3}\n"
+      "mission: {goal: [12, 0, 1.2]}\n";
+  const std::string defaults = ResolvedYaml(LoadScenarioText(kBase, "d.yaml"));
+  EXPECT_EQ(defaults.find("output"), std::string::npos);  // the bytes of a default run folder stay
+  const sim::WorldDef world = LoadScenarioText(std::string(kBase) + "output: {every: 10, trajectory: hdf5}\n", "o.yaml");
+  const std::string yaml = ResolvedYaml(world);
+  EXPECT_NE(yaml.find("output:\n  every: 10\n  trajectory: hdf5\n  events: true\n"), std::string::npos) << yaml;
+  const sim::WorldDef again = LoadScenarioText(yaml, "r.yaml");
+  ExpectSameWorld(world, again);
+  EXPECT_EQ(ResolvedYaml(again), yaml);
 }
 
 // Every key of the field lists is described in the format reference.

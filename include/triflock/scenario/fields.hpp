@@ -35,6 +35,7 @@ struct NonEmpty {};                            // a list with at least one entry
 struct MaxEntries { std::size_t max; std::string_view why; };  // a list of at most `max` entries
 struct OmitIfEmpty {};                         // resolved output leaves an empty list out
 struct SingleWaypoint {};                      // input only: one point read into a list of one
+struct OmitIfDefault {};                       // resolved output leaves a section out when it is all defaults
 
 // The `format` key; its only value is kFormatVersion.
 struct FormatVersion {};
@@ -43,6 +44,7 @@ inline constexpr std::int64_t kMaxUavs = 10'000'000;
 inline constexpr std::int64_t kMaxForestPillars = 1'000'000;
 inline constexpr double kMaxSteps = 1e9;       // max_time / dt
 inline constexpr std::int64_t kMaxMemoryKib = 1024;  // planner.memory_kib
+inline constexpr std::int64_t kMaxOutputEvery = 1'000'000'000;  // output.every (max_time / dt is at most 1e9)
 // a message relays the team's waypoint index in a 16-bit field (core::Message::waypoint)
 inline constexpr std::size_t kMaxWaypoints =
     std::size_t{std::numeric_limits<decltype(core::Message::waypoint)>::max()} + 1;
@@ -121,6 +123,12 @@ template <class V> void Fields(V& v, sim::FaultsDef& f) {
   v("uav_failures", f.uav_failures, OmitIfEmpty{});
 }
 
+template <class V> void Fields(V& v, sim::OutputDef& o) {
+  v("every", o.every, IntIn{1, kMaxOutputEvery});
+  v("trajectory", o.trajectory);  // csv | hdf5 | none
+  v("events", o.events);
+}
+
 template <class V> void Fields(V& v, sim::Box& b) {
   v("min", b.min, Required{});
   v("max", b.max, Required{});
@@ -171,6 +179,7 @@ template <class V> void Fields(V& v, sim::WorldDef& w) {
   v("swarm", w.swarm, Required{});
   v("mission", w.mission, Required{});
   v("obstacles", w.obstacles, OmitIfEmpty{});  // shapes in; boxes out
+  v("output", w.output, OmitIfDefault{});       // what the run writes; never the flight
 }
 
 // Collects the keys of one field list.

@@ -89,6 +89,18 @@ struct FaultsDef {
   std::vector<UavFailure> uav_failures;
 };
 
+// What a run writes (docs/scenario-format.md, `output`; docs/report-data.md). The flight never
+// depends on it: the simulator does not read this section.
+enum class TrajectoryFormat : std::uint8_t { kCsv, kHdf5, kNone };
+
+struct OutputDef {
+  std::int32_t every = 1;                                // record the initial state and every K-th step
+  TrajectoryFormat trajectory = TrajectoryFormat::kCsv;  // trajectory.csv, trajectory.h5 or none
+  bool events = true;                                    // events.jsonl (left out when false)
+
+  bool operator==(const OutputDef&) const = default;
+};
+
 struct WorldDef {
   std::string name;
   std::uint64_t seed = 1;
@@ -102,6 +114,7 @@ struct WorldDef {
   MissionDef mission;
   std::vector<Box> obstacles;    // every shape expanded to boxes
   FaultsDef faults;
+  OutputDef output;
 };
 
 }  // namespace triflock::sim
