@@ -29,6 +29,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+# trajectory.h5 (docs/report-data.md): the HDF5 C library, Debian's libhdf5-dev
+find_package(HDF5 COMPONENTS C)
+if(NOT HDF5_FOUND)
+  message(FATAL_ERROR "HDF5 not found: triflock writes and reads trajectory.h5 with the HDF5 C library. "
+                      "Install Debian's libhdf5-dev (apt-get install libhdf5-dev; tools/quickstart.sh does).")
+endif()
 
 # the controller core's assertion tier (include/triflock/core/assert.hpp): on in
 # every build type but Release (Debug, RelWithDebInfo, MinSizeRel, the sanitizer
@@ -79,7 +85,8 @@ include(cmake/report_template.cmake OPTIONAL)
 file(GLOB TRIFLOCK_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(triflock_io STATIC ${TRIFLOCK_IO_SOURCES} ${TRIFLOCK_REPORT_SOURCES})
 # public headers include the sim's and nlohmann/json; the scenario loader and fmt only the sources
-target_link_libraries(triflock_io PUBLIC triflock_sim nlohmann_json::nlohmann_json PRIVATE triflock_scenario fmt::fmt)
+target_link_libraries(triflock_io PUBLIC triflock_sim nlohmann_json::nlohmann_json PRIVATE triflock_scenario fmt::fmt
+                      HDF5::HDF5)
 target_compile_options(triflock_io PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${TRIFLOCK_WARNINGS}>)
 
 # --- command line

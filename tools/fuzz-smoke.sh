@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(clang libclang-rt-14-dev cmake ninja-build libyaml-cpp-dev libfmt-dev nlohmann-json3-dev libcli11-dev)
+PACKAGES=(clang libclang-rt-14-dev cmake ninja-build libyaml-cpp-dev libfmt-dev nlohmann-json3-dev libcli11-dev libhdf5-dev)
 tools/install-packages.sh "${PACKAGES[@]}"
 
 build="${FUZZ_BUILD_DIR:-build-fuzz}"

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(cmake ninja-build g++ pkg-config libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+PACKAGES=(cmake ninja-build g++ pkg-config libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libhdf5-dev
           libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox chromium valgrind)
 tools/install-packages.sh "${PACKAGES[@]}" npm
 

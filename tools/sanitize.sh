@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(cmake ninja-build g++ libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev)
+PACKAGES=(cmake ninja-build g++ libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libhdf5-dev libgtest-dev libgmock-dev)
 tools/install-packages.sh "${PACKAGES[@]}"
 
 build="${SANITIZE_BUILD_DIR:-build-sanitize}"

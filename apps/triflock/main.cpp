@@ -118,7 +118,7 @@ int Run(const RunArgs& args) {
     trace = std::make_unique<triflock::sim::TraceRecorder>(trace_file.get());
   }
   triflock::sim::Simulation sim(world, trace ? 1 : args.threads, triflock::sim::MakeEpbhaSwarm(trace.get()));
-  triflock::io::RunRecorder recorder(dir, triflock::scenario::ResolvedYaml(def));
+  triflock::io::RunRecorder recorder(dir, triflock::scenario::ResolvedYaml(def), def.output);
   Progress progress(!args.quiet && isatty(STDERR_FILENO));
   recorder.Record(sim);
   bool interrupted = false;

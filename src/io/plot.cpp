@@ -21,6 +21,7 @@
 
 #include "triflock/io/output_error.hpp"
 #include "triflock/io/run_output.hpp"
+#include "triflock/io/trajectory_file.hpp"
 #include "triflock/scenario/scenario.hpp"
 #include "triflock/sim/config.hpp"
 
@@ -131,12 +132,6 @@ struct Trajectories {
 };
 
 
-int ParseId(const CsvReader& csv, const std::vector<std::string_view>& fields, std::size_t column) {
-  const double id = Number(csv, fields, column, "id");
-  if (id < 0 || id > 1e8 || id != std::floor(id)) csv.Error(fmt::format("bad UAV id {}", id));
-  return static_cast<int>(id);
-}
-
 // The figure's UAVs: the leader (UAV 0, else the lowest id) and the paper's two followers.
 std::vector<int> FigureUavs(const Trajectories& run) {
   std::vector<int> present;
@@ -162,22 +157,18 @@ std::vector<int> FigureUavs(const Trajectories& run) {
   return ids;
 }
 
+// The trajectory, csv or HDF5, through the reader of trajectory_file.hpp.
 Trajectories ReadTrajectories(const fs::path& path, std::vector<int>& figure_uavs) {
   Trajectories run;
-  std::vector<std::string_view> fields;
-  {  // pass 1: how many samples each UAV has, and who leads whom
-    CsvReader csv(path);
-    const auto col = HeaderColumns(csv, {"t", "id", "x", "y", "z", "leader"});
-    while (csv.Next()) {
-      SplitFields(csv.line, fields);
-      const int id = ParseId(csv, fields, col[1]);
-      if (static_cast<std::size_t>(id) >= run.uavs.size()) run.uavs.resize(id + 1);
-      UavTrack& uav = run.uavs[id];
-      if (uav.count++ == 0) uav.leader = static_cast<int>(Number(csv, fields, col[5], "leader"));
-      ++run.samples;
-    }
-    if (run.samples == 0) csv.Error("no samples after the header");
-  }
+  // pass 1: how many samples each UAV has, and who leads whom
+  ReadTrajectory(path, [&](const TrajectoryRow& row) {
+    const auto id = static_cast<std::size_t>(row.id);
+    if (id >= run.uavs.size()) run.uavs.resize(id + 1);
+    UavTrack& uav = run.uavs[id];
+    if (uav.count++ == 0) uav.leader = row.leader;
+    ++run.samples;
+  });
+  if (run.samples == 0) Fail(fmt::format("{}: no samples after the header", path.string()));
   std::size_t present = 0;
   for (UavTrack& uav : run.uavs) {
     if (uav.count == 0) continue;
@@ -196,19 +187,15 @@ Trajectories ReadTrajectories(const fs::path& path, std::vector<int>& figure_uav
   }
 
   // pass 2: the samples kept
-  CsvReader csv(path);
-  const auto col = HeaderColumns(csv, {"t", "id", "x", "y", "z", "leader"});
   std::vector<std::size_t> seen(run.uavs.size(), 0);
-  while (csv.Next()) {
-    SplitFields(csv.line, fields);
-    const int id = ParseId(csv, fields, col[1]);
-    if (static_cast<std::size_t>(id) >= run.uavs.size()) csv.Error("the file changed while it was read");
+  ReadTrajectory(path, [&](const TrajectoryRow& row) {
+    const auto id = static_cast<std::size_t>(row.id);
+    if (id >= run.uavs.size()) Fail(fmt::format("{}: the file changed while it was read", path.string()));
     UavTrack& uav = run.uavs[id];
     const std::size_t k = seen[id]++;
-    if (k % uav.stride != 0 && k + 1 != uav.count) continue;
-    uav.points.push_back({Number(csv, fields, col[0], "t"), Number(csv, fields, col[2], "x"),
-                          Number(csv, fields, col[3], "y"), Number(csv, fields, col[4], "z")});
-  }
+    if (k % uav.stride != 0 && k + 1 != uav.count) return;
+    uav.points.push_back({row.t, row.x, row.y, row.z});
+  });
   return run;
 }
 
@@ -541,7 +528,7 @@ std::vector<fs::path> PlotRun(const fs::path& run_dir) {
   if (!fs::is_directory(run_dir)) Fail(fmt::format("{}: not a folder", run_dir.string()));
 
   std::vector<int> figure_uavs;
-  const Trajectories run = ReadTrajectories(run_dir / "trajectory.csv", figure_uavs);
+  const Trajectories run = ReadTrajectories(FindTrajectory(run_dir), figure_uavs);
   const std::vector<SeriesRow> series = ReadTimeseries(run_dir / "timeseries.csv");
   const ScenarioInfo info = ReadScenario(run_dir / "scenario.resolved.yaml");
 

@@ -4,12 +4,15 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <iterator>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "number_format.hpp"
 #include "triflock/io/report.hpp"
+#include "triflock/io/trajectory_file.hpp"
 
 namespace triflock::io {
 
@@ -165,23 +168,29 @@ nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bo
   return j;
 }
 
-RunRecorder::RunRecorder(fs::path dir, std::string resolved_yaml)
+RunRecorder::RunRecorder(fs::path dir, std::string resolved_yaml, const sim::OutputDef& output)
     : dir_(std::move(dir)),
       resolved_yaml_(std::move(resolved_yaml)),
-      trajectory_(dir_ / "trajectory.csv"),
-      events_(dir_ / "events.jsonl"),
+      output_(output),
       timeseries_(dir_ / "timeseries.csv") {
-  trajectory_buffer_.Append("t,id,x,y,z,mode,leader\n");
+  if (output_.every < 1) throw std::invalid_argument("output.every must be at least 1");
+  if (output_.trajectory == sim::TrajectoryFormat::kCsv) {
+    trajectory_.emplace(dir_ / kTrajectoryCsv);
+    trajectory_buffer_.Append("t,id,x,y,z,mode,leader\n");
+  }
+  if (output_.events) events_.emplace(dir_ / "events.jsonl");
   timeseries_buffer_.Append("t,min_separation_m,formation_error_rms_m,formation_error_max_m,messages_sent\n");
 }
 
+RunRecorder::~RunRecorder() = default;
+
 void RunRecorder::FlushBuffers(bool force) {
-  if (force || trajectory_buffer_.size() > kFlushBytes) {
-    trajectory_.Write(trajectory_buffer_.view());
+  if (trajectory_ && (force || trajectory_buffer_.size() > kFlushBytes)) {
+    trajectory_->Write(trajectory_buffer_.view());
     trajectory_buffer_.clear();
   }
-  if (force || events_buffer_.size() > kFlushBytes) {
-    events_.Write(events_buffer_);
+  if (events_ && (force || events_buffer_.size() > kFlushBytes)) {
+    events_->Write(events_buffer_);
     events_buffer_.clear();
   }
   if (force || timeseries_buffer_.size() > kFlushBytes) {
@@ -253,6 +262,43 @@ void RunRecorder::KeepFrame(const sim::Simulation& sim) {
 }
 
 void RunRecorder::Record(const sim::Simulation& sim) {
+  const sim::StepSummary& s = sim.last_summary();
+  messages_since_row_ += s.messages_sent;
+  // the initial state (the first call) and every `every`-th step after it
+  if (steps_seen_++ % output_.every == 0) {
+    if (output_.trajectory == sim::TrajectoryFormat::kCsv) RecordCsvRows(sim);
+    if (output_.trajectory == sim::TrajectoryFormat::kHdf5) RecordH5Rows(sim);
+    RecordTimeseriesRow(sim);
+    messages_since_row_ = 0;
+  }
+  for (const sim::Event& e : sim.events()) {
+    const auto j = EventJson(e, sim.world().def.sim.dt);
+    if (events_) {
+      events_buffer_ += j.dump();
+      events_buffer_ += '\n';
+    }
+    if (report_events_.size() < kMaxReportEvents) report_events_.push_back(j);
+  }
+  messages_since_frame_ += s.messages_sent;
+  if (frames_seen_++ % stride_ == 0) KeepFrame(sim);
+  FlushBuffers(false);
+}
+
+void RunRecorder::RecordH5Rows(const sim::Simulation& sim) {
+  const auto n = static_cast<std::size_t>(sim.world().count);
+  if (!trajectory_h5_) {
+    trajectory_h5_ = std::make_unique<Hdf5TrajectoryWriter>(dir_ / kTrajectoryH5, sim.world().count,
+                                                            sim.world().def.sim.dt, output_.every);
+  }
+  leader_scratch_.resize(n);
+  const std::int32_t* leaders = sim.leaders().data();
+  const std::uint8_t* following = sim.following().data();
+  for (std::size_t i = 0; i < n; ++i) leader_scratch_[i] = following[i] ? leaders[i] : -1;
+  trajectory_h5_->Append(sim.time(), n, sim.x().data(), sim.y().data(), sim.z().data(), sim.modes().data(),
+                         leader_scratch_.data());
+}
+
+void RunRecorder::RecordCsvRows(const sim::Simulation& sim) {
   const auto n = static_cast<std::size_t>(sim.world().count);
   const double t = sim.time();
   const std::int32_t* leaders = sim.leaders().data();
@@ -297,6 +343,10 @@ void RunRecorder::Record(const sim::Simulation& sim) {
     *out++ = '\n';
   }
   trajectory_buffer_.Commit(out);
+}
+
+void RunRecorder::RecordTimeseriesRow(const sim::Simulation& sim) {
+  const double t = sim.time();
   const sim::StepSummary& s = sim.last_summary();
   const bool fast = std::fabs(t) < 0x1p40 && std::fabs(s.formation_error_rms_m) < 0x1p40 &&
                     std::fabs(s.formation_error_max_m) < 0x1p40 &&
@@ -311,25 +361,16 @@ void RunRecorder::Record(const sim::Simulation& sim) {
     *ts++ = ',';
     ts = WriteFixed(ts, s.formation_error_max_m, 6);
     *ts++ = ',';
-    ts = WriteInt(ts, s.messages_sent);
+    ts = WriteInt(ts, messages_since_row_);
     *ts++ = '\n';
     timeseries_buffer_.Commit(ts);
   } else if (s.min_separation_m) {
     timeseries_buffer_.Append(fmt::format("{:.4f},{:.6f},{:.6f},{:.6f},{}\n", t, *s.min_separation_m,
-                                          s.formation_error_rms_m, s.formation_error_max_m, s.messages_sent));
+                                          s.formation_error_rms_m, s.formation_error_max_m, messages_since_row_));
   } else {
     timeseries_buffer_.Append(fmt::format("{:.4f},,{:.6f},{:.6f},{}\n", t, s.formation_error_rms_m,
-                                          s.formation_error_max_m, s.messages_sent));
+                                          s.formation_error_max_m, messages_since_row_));
   }
-  for (const sim::Event& e : sim.events()) {
-    const auto j = EventJson(e, sim.world().def.sim.dt);
-    events_buffer_ += j.dump();
-    events_buffer_ += '\n';
-    if (report_events_.size() < kMaxReportEvents) report_events_.push_back(j);
-  }
-  messages_since_frame_ += s.messages_sent;
-  if (frames_seen_++ % stride_ == 0) KeepFrame(sim);
-  FlushBuffers(false);
 }
 
 nlohmann::ordered_json RunRecorder::ReportData(const sim::Simulation& sim,
@@ -413,17 +454,30 @@ void RunRecorder::Finish(const sim::Simulation& sim, double wall_time_s, bool in
   metrics_file.Write(metrics.dump(2) + "\n");
   // every file is whole under its temporary name: close them all (a full disk
   // fails here), then rename them into place in the order of kRunFiles
-  AtomicFile* const files[] = {&trajectory_, &events_, &timeseries_, &resolved, &report, &metrics_file};
-  static_assert(std::size(files) == kRunFiles.size());
-  for (AtomicFile* file : files) file->Close();
+  struct Pending {
+    std::function<void()> close, commit;
+    fs::path path;
+  };
+  std::vector<Pending> files;
+  const auto add = [&files](auto* file) {
+    if (file) files.push_back({[file] { file->Close(); }, [file] { file->Commit(); }, file->path()});
+  };
+  add(trajectory_ ? &*trajectory_ : nullptr);
+  add(trajectory_h5_.get());
+  add(events_ ? &*events_ : nullptr);
+  add(&timeseries_);
+  add(&resolved);
+  add(&report);
+  add(&metrics_file);
+  for (const Pending& file : files) file.close();
   std::size_t placed = 0;
   try {
-    for (; placed < std::size(files); ++placed) files[placed]->Commit();
+    for (; placed < files.size(); ++placed) files[placed].commit();
   } catch (const OutputError&) {
     // a folder without metrics.json is incomplete; take back what was put in place
     for (std::size_t k = 0; k < placed; ++k) {
       std::error_code ignored;
-      fs::remove(files[k]->path(), ignored);
+      fs::remove(files[k].path, ignored);
     }
     throw;
   }

@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 
 #include "triflock/io/run_output.hpp"
+#include "triflock/io/trajectory_file.hpp"
 #include "triflock/scenario/scenario.hpp"
 
 extern char** environ;
@@ -230,7 +231,11 @@ SweepRow Fly(const SweepOptions& options, const Job& job) {
       row.time_to_goal_s = number(m.at("time_to_goal_s"));
       row.completion_time_s = number(m.at("completion_time_s"));
       row.success = row.exit == 0 && m.at("success").get<bool>();
-      if (row.time_to_goal_s) row.leader_path_m = LeaderPathLength(dir / "trajectory.csv", *row.time_to_goal_s);
+      if (row.time_to_goal_s) {
+        // the run's trajectory, csv or HDF5 (none: no path length)
+        const bool csv = fs::exists(dir / kTrajectoryCsv, ec);
+        row.leader_path_m = LeaderPathLength(dir / (csv ? kTrajectoryCsv : kTrajectoryH5), *row.time_to_goal_s);
+      }
     } catch (const std::exception&) {
       row.success = false;
     }
@@ -268,6 +273,31 @@ SweepKeep ParseSweepKeep(std::string_view text) {
 }
 
 std::optional<double> LeaderPathLength(const fs::path& trajectory_csv, double until_s) {
+  if (trajectory_csv.extension() == ".h5") {
+    std::error_code ec;
+    if (!fs::exists(trajectory_csv, ec)) return std::nullopt;
+    double length = 0.0;
+    bool have = false;
+    bool past = false;
+    double px = 0, py = 0, pz = 0;
+    try {
+      ReadTrajectory(trajectory_csv, [&](const TrajectoryRow& r) {
+        if (r.id != 0 || past) return;
+        if (r.t > until_s + 1e-9) {
+          past = true;
+          return;
+        }
+        if (have) length += std::sqrt((r.x - px) * (r.x - px) + (r.y - py) * (r.y - py) + (r.z - pz) * (r.z - pz));
+        px = r.x;
+        py = r.y;
+        pz = r.z;
+        have = true;
+      });
+    } catch (const std::runtime_error&) {
+      return std::nullopt;
+    }
+    return length;
+  }
   std::ifstream in(trajectory_csv);
   if (!in) return std::nullopt;
   std::string line;

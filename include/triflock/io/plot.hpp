@@ -6,7 +6,8 @@
 
 namespace triflock::io {
 
-// Reads trajectory.csv, timeseries.csv and (when present) scenario.resolved.yaml from `run_dir` and
+// Reads the trajectory (trajectory.csv, else trajectory.h5: trajectory_file.hpp), timeseries.csv
+// and (when present) scenario.resolved.yaml from `run_dir` and
 // writes, each as PNG and SVG, into `run_dir`:
 //   trajectories  x, y, z against t for the leader (UAV 0) and two followers (2 and 4 when they are
 //                 followers, else the first two), as in the paper's Fig. 4;

@@ -1,5 +1,7 @@
-// The files of one run folder (README, "What a run folder holds"): trajectory.csv, metrics.json,
-// events.jsonl, timeseries.csv, scenario.resolved.yaml and report.html.
+// The files of one run folder (README, "What a run folder holds"): trajectory.csv or
+// trajectory.h5, metrics.json, events.jsonl, timeseries.csv, scenario.resolved.yaml and
+// report.html; the scenario's `output` section says which are written and how often
+// (docs/report-data.md, "What `output` changes").
 //
 // Every file is written under a temporary name and renamed into place when it
 // is complete, metrics.json last, so a crash, a kill or a full disk never
@@ -13,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <string>
 #include <vector>
@@ -20,14 +23,19 @@
 #include <nlohmann/json.hpp>
 
 #include "triflock/io/output_error.hpp"
+#include "triflock/sim/config.hpp"
 #include "triflock/sim/simulation.hpp"
 
 namespace triflock::io {
 
 // The files of a run folder, in the order RunRecorder::Finish puts them in
 // place: metrics.json last, its presence meaning the folder is complete.
-inline constexpr std::array<std::string_view, 6> kRunFiles = {
-    "trajectory.csv", "events.jsonl", "timeseries.csv", "scenario.resolved.yaml", "report.html", "metrics.json"};
+// A file that the run's `output` leaves out is not written at all.
+inline constexpr std::array<std::string_view, 7> kRunFiles = {
+    "trajectory.csv", "trajectory.h5", "events.jsonl", "timeseries.csv", "scenario.resolved.yaml", "report.html",
+    "metrics.json"};
+
+class Hdf5TrajectoryWriter;  // trajectory_file.hpp
 
 // Creates the run folder `dir` if need be and removes the files of an earlier
 // run from it (kRunFiles), so that a reused folder never keeps old results.
@@ -77,10 +85,13 @@ class TextBuffer {
   std::size_t capacity_ = 0;
 };
 
-// Records a run step by step and writes its folder.
+// Records a run step by step and writes its folder, as `output` says: the trajectory as csv,
+// HDF5 or not at all, its rows and timeseries.csv's at the initial state and every
+// `output.every`-th step, events.jsonl or not. report.html and metrics.json never depend on it.
 class RunRecorder {
  public:
-  RunRecorder(std::filesystem::path dir, std::string resolved_yaml);
+  RunRecorder(std::filesystem::path dir, std::string resolved_yaml, const sim::OutputDef& output = {});
+  ~RunRecorder();
 
   // Call once before the first step and after every step.
   void Record(const sim::Simulation& sim);
@@ -91,13 +102,21 @@ class RunRecorder {
  private:
   void FlushBuffers(bool force);
   void KeepFrame(const sim::Simulation& sim);
+  void RecordCsvRows(const sim::Simulation& sim);
+  void RecordH5Rows(const sim::Simulation& sim);
+  void RecordTimeseriesRow(const sim::Simulation& sim);
   nlohmann::ordered_json ReportData(const sim::Simulation& sim, const nlohmann::ordered_json& metrics) const;
 
   std::filesystem::path dir_;
   std::string resolved_yaml_;
-  AtomicFile trajectory_;
-  AtomicFile events_;
+  sim::OutputDef output_;
+  std::optional<AtomicFile> trajectory_;               // trajectory.csv
+  std::unique_ptr<Hdf5TrajectoryWriter> trajectory_h5_;  // trajectory.h5
+  std::optional<AtomicFile> events_;
   AtomicFile timeseries_;
+  std::int64_t steps_seen_ = 0;           // Record calls so far: the step index of the next one
+  std::int64_t messages_since_row_ = 0;   // timeseries.csv's messages_sent: since the row before
+  std::vector<std::int32_t> leader_scratch_;
   TextBuffer trajectory_buffer_;
   std::string events_buffer_;
   TextBuffer timeseries_buffer_;

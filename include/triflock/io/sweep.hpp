@@ -55,8 +55,8 @@ std::pair<std::uint64_t, std::uint64_t> ParseSeedRange(std::string_view text);
 // "none", "failed", "all"; throws std::invalid_argument.
 SweepKeep ParseSweepKeep(std::string_view text);
 
-// UAV 0's path length in a trajectory.csv (t,id,x,y,z,...) over the rows with
-// t <= until_s; nullopt when the file cannot be read.
+// UAV 0's path length in a trajectory.csv (t,id,x,y,z,...), or a trajectory.h5 by its extension,
+// over the rows with t <= until_s; nullopt when the file cannot be read.
 std::optional<double> LeaderPathLength(const std::filesystem::path& trajectory_csv, double until_s);
 
 // worlds.csv in `folder` as name -> optimum_m (empty when there is none).
