@@ -111,12 +111,29 @@ TEST(RunOutput, EveryKRecordsTheInitialStateAndEveryKthStepOfTheSameFlight) {
   ASSERT_EQ(some_series.size(), 1 + (states + 6) / 7);
   EXPECT_EQ(some_series[0], all_series[0]);
   long long sent_all = 0, sent_some = 0;
-  const auto messages = [](const std::string& line) { return std::stoll(line.substr(line.rfind(',') + 1)); };
+  // (messages_sent is the fifth column; the swarm metrics follow it)
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> out(1);
+    for (char c : line) {
+      if (c == ',') {
+        out.emplace_back();
+      } else {
+        out.back() += c;
+      }
+    }
+    return out;
+  };
+  const auto messages = [&](const std::string& line) { return std::stoll(fields(line).at(4)); };
+  const auto all_but_messages = [&](const std::string& line) {
+    std::vector<std::string> f = fields(line);
+    f.erase(f.begin() + 4);
+    return f;
+  };
   for (std::size_t k = 1; k < all_series.size(); ++k) {
     sent_all += messages(all_series[k]);
     if ((k - 1) % 7 == 0) {
       const std::string& row = some_series[1 + (k - 1) / 7];
-      EXPECT_EQ(row.substr(0, row.rfind(',')), all_series[k].substr(0, all_series[k].rfind(','))) << k;
+      EXPECT_EQ(all_but_messages(row), all_but_messages(all_series[k])) << k;
     }
   }
   for (std::size_t k = 1; k < some_series.size(); ++k) sent_some += messages(some_series[k]);
