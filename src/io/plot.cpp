@@ -21,6 +21,7 @@
 
 #include "triflock/io/output_error.hpp"
 #include "triflock/io/run_output.hpp"
+#include "csv_lines.hpp"
 #include "triflock/io/trajectory_file.hpp"
 #include "triflock/scenario/scenario.hpp"
 #include "triflock/sim/config.hpp"
@@ -47,45 +48,10 @@ constexpr const char* kLineColors[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd
 
 // --- reading
 
-struct CsvReader {
-  fs::path path;
-  std::ifstream in;
-  std::string line;
-  std::size_t line_number = 0;
-
-  explicit CsvReader(fs::path p) : path(std::move(p)), in(path) {
-    if (!in) Fail(fmt::format("{}: cannot open (is this a triflock run folder?)", path.string()));
-  }
-
-  bool Next() {
-    while (std::getline(in, line)) {
-      ++line_number;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      if (!line.empty()) return true;
-    }
-    return false;
-  }
-
-  [[noreturn]] void Error(std::string_view what) const {
-    Fail(fmt::format("{}:{}: {}", path.string(), line_number, what));
-  }
-};
-
-void SplitFields(std::string_view line, std::vector<std::string_view>& out) {
-  out.clear();
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-}
-
-std::vector<std::size_t> HeaderColumns(CsvReader& csv, std::initializer_list<std::string_view> names) {
+std::vector<std::size_t> HeaderColumns(csv::Lines& csv, std::initializer_list<std::string_view> names) {
   if (!csv.Next()) csv.Error("empty file, expected a header line");
   std::vector<std::string_view> fields;
-  SplitFields(csv.line, fields);
+  csv::Split(csv.line, fields);
   std::vector<std::size_t> columns;
   for (std::string_view name : names) {
     const auto it = std::find(fields.begin(), fields.end(), name);
@@ -95,20 +61,10 @@ std::vector<std::size_t> HeaderColumns(CsvReader& csv, std::initializer_list<std
   return columns;
 }
 
-std::optional<double> ParseNumber(std::string_view text) {
-  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  if (text.empty()) return std::nullopt;
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
-double Number(const CsvReader& csv, const std::vector<std::string_view>& fields, std::size_t column,
+double Number(const csv::Lines& csv, const std::vector<std::string_view>& fields, std::size_t column,
               std::string_view name) {
   if (column >= fields.size()) csv.Error(fmt::format("missing field '{}'", name));
-  const auto value = ParseNumber(fields[column]);
+  const auto value = csv::ParseNumber(fields[column]);
   if (!value) csv.Error(fmt::format("field '{}' is not a number: '{}'", name, fields[column]));
   return *value;
 }
@@ -207,7 +163,7 @@ struct SeriesRow {
 };
 
 std::vector<SeriesRow> ReadTimeseries(const fs::path& path) {
-  CsvReader csv(path);
+  csv::Lines csv(path);
   const auto col = HeaderColumns(csv, {"t", "min_separation_m", "formation_error_rms_m", "formation_error_max_m"});
   std::vector<SeriesRow> rows;
   std::vector<std::string_view> fields;
@@ -219,7 +175,7 @@ std::vector<SeriesRow> ReadTimeseries(const fs::path& path) {
     return Number(csv, fields, column, name);
   };
   while (csv.Next()) {
-    SplitFields(csv.line, fields);
+    csv::Split(csv.line, fields);
     rows.push_back({Number(csv, fields, col[0], "t"), optional(col[1], "min_separation_m"),
                     optional(col[2], "formation_error_rms_m"), optional(col[3], "formation_error_max_m")});
   }

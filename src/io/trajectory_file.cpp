@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "csv_lines.hpp"
 #include "triflock/io/output_error.hpp"
 
 namespace triflock::io {
@@ -109,54 +110,11 @@ bool WriteModeNames(hid_t dataset) {
 
 // --- csv
 
-struct CsvLines {
-  fs::path path;
-  std::ifstream in;
-  std::string line;
-  std::size_t line_number = 0;
-
-  explicit CsvLines(fs::path p) : path(std::move(p)), in(path) {
-    if (!in) Fail(fmt::format("{}: cannot open (is this a triflock run folder?)", path.string()));
-  }
-  bool Next() {
-    while (std::getline(in, line)) {
-      ++line_number;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      if (!line.empty()) return true;
-    }
-    return false;
-  }
-  [[noreturn]] void Error(std::string_view what) const {
-    Fail(fmt::format("{}:{}: {}", path.string(), line_number, what));
-  }
-};
-
-void Split(std::string_view line, std::vector<std::string_view>& out) {
-  out.clear();
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-}
-
-std::optional<double> ParseNumber(std::string_view text) {
-  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  if (text.empty()) return std::nullopt;
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
 void ReadCsv(const fs::path& path, const std::function<void(const TrajectoryRow&)>& emit) {
-  CsvLines csv(path);
+  csv::Lines csv(path);
   if (!csv.Next()) csv.Error("empty file, expected a header line");
   std::vector<std::string_view> fields;
-  Split(csv.line, fields);
+  csv::Split(csv.line, fields);
   const auto column = [&](std::string_view name, bool required) -> std::optional<std::size_t> {
     const auto it = std::find(fields.begin(), fields.end(), name);
     if (it == fields.end()) {
@@ -170,13 +128,13 @@ void ReadCsv(const fs::path& path, const std::function<void(const TrajectoryRow&
   const std::optional<std::size_t> cmode = column("mode", false);
   const auto number = [&](std::size_t c, std::string_view name) {
     if (c >= fields.size()) csv.Error(fmt::format("missing field '{}'", name));
-    const auto value = ParseNumber(fields[c]);
+    const auto value = csv::ParseNumber(fields[c]);
     if (!value) csv.Error(fmt::format("field '{}' is not a number: '{}'", name, fields[c]));
     return *value;
   };
   TrajectoryRow row;
   while (csv.Next()) {
-    Split(csv.line, fields);
+    csv::Split(csv.line, fields);
     const double id = number(cid, "id");
     if (id < 0 || id > 1e8 || id != std::floor(id)) csv.Error(fmt::format("bad UAV id {}", id));
     row.id = static_cast<std::int32_t>(id);
