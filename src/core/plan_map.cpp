@@ -30,6 +30,7 @@ constexpr std::uint8_t kSearchIdle = 0;     // a search must start
 constexpr std::uint8_t kSearchRunning = 1;  // expanding, kMapBudget cells a decision
 constexpr std::uint8_t kSearchReady = 2;    // the UAV's cell is reached: descend the field
 constexpr std::uint8_t kSearchForget = 3;   // forget the marks, then search anew
+constexpr std::uint8_t kSearchWide = 4;     // search anew breadth-first
 constexpr std::uint8_t kUnreached = 3;
 constexpr std::uint8_t kMarked = 4;
 constexpr std::uint8_t kSuspect = 8;
@@ -115,18 +116,23 @@ bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec
     if (count > kMaxCells) return false;
   }
   const std::uint32_t nibble_words = (count + 3u) / 4u;
-  const std::uint32_t visited_words = (count + 15u) / 16u;
-  // a search's frontier is two shells of cells, a small part of a grid; the
-  // marks get the rest (up to one a cell): a ring smaller than the surfaces a
-  // UAV has seen forgets the first walls while it maps the last, and it
-  // sweeps them again
+  const std::uint32_t visited_words = 2u * ((count + 15u) / 16u);  // flown through; beside a plate
+  // an A* search's open cells are the surface of the box between goal and
+  // UAV, or more round what blocks it: the queue gets a tenth of the cells,
+  // and of what is left up to a quarter; the marks get the rest (up to one a
+  // cell): a ring smaller than the surfaces a UAV has seen forgets the first
+  // walls while it maps the last, and it sweeps them again
   const std::uint32_t ring_min = count / 16u > 64u ? count / 16u : 64u;
   const std::uint32_t queue_min = count / 10u > 64u ? count / 10u : 64u;
   if (nibble_words + visited_words + ring_min + queue_min > m.word_count) return false;
-  const std::uint32_t spare = m.word_count - (nibble_words + visited_words + queue_min);
+  const std::uint32_t free = m.word_count - (nibble_words + visited_words + ring_min + queue_min);
+  const std::uint32_t queue_more = count / 4u > queue_min ? count / 4u - queue_min : 0u;
+  const std::uint32_t queue = queue_min + (free < queue_more ? free : queue_more);
+  const std::uint32_t spare = m.word_count - (nibble_words + visited_words + queue);
   const std::uint32_t ring = spare < count ? spare : count;
   m.cell_m = static_cast<float>(c);
   m.visited_at = nibble_words;
+  m.plate_at = nibble_words + visited_words / 2u;
   m.ring_at = nibble_words + visited_words;
   m.ring_cap = ring;
   m.queue_at = m.ring_at + ring;
@@ -140,6 +146,12 @@ bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec
 bool Visited(const PlanMap& m, std::uint32_t k) { return (m.words[m.visited_at + (k >> 4)] >> (k & 15u)) & 1u; }
 void SetVisited(PlanMap& m, std::uint32_t k, bool on) {
   std::uint16_t& w = m.words[m.visited_at + (k >> 4)];
+  w = static_cast<std::uint16_t>(on ? (w | (1u << (k & 15u))) : (w & ~(1u << (k & 15u))));
+}
+
+bool Plate(const PlanMap& m, std::uint32_t k) { return (m.words[m.plate_at + (k >> 4)] >> (k & 15u)) & 1u; }
+void SetPlate(PlanMap& m, std::uint32_t k, bool on) {
+  std::uint16_t& w = m.words[m.plate_at + (k >> 4)];
   w = static_cast<std::uint16_t>(on ? (w | (1u << (k & 15u))) : (w & ~(1u << (k & 15u))));
 }
 
@@ -191,6 +203,8 @@ void ForgetMarks(PlanMap& m) {  // and the suspicions
   std::uint16_t* const words = m.words;  // (a store may alias the header: locals)
   const std::uint32_t nibble_words = m.visited_at;
   for (std::uint32_t w = 0; w < nibble_words; ++w) words[w] = static_cast<std::uint16_t>(words[w] & 0x3333u);
+  const std::uint32_t plate_words = m.visited_at + (m.plate_at - m.visited_at) * 2u;
+  for (std::uint32_t w = m.plate_at; w < plate_words; ++w) words[w] = 0;
 }
 
 void Mark(PlanMap& m, std::uint32_t k) {
@@ -230,7 +244,10 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
     const Dir dir = static_cast<Dir>(d);
     if (!s.active[d]) {
       const std::int32_t j = Neighbour(m, own, dir);
-      if (j >= 0) ClearBits(m, static_cast<std::uint32_t>(j), kSuspect);
+      if (j >= 0) {
+        ClearBits(m, static_cast<std::uint32_t>(j), kSuspect);
+        SetPlate(m, static_cast<std::uint32_t>(j), false);
+      }
       continue;
     }
     bool centred = true;
@@ -241,34 +258,66 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
     std::int32_t k = CellOf(m, at + (s.reading[d] + 0.5f * params.step_m) * UnitOf(dir), false);
     if (k == static_cast<std::int32_t>(own)) k = Neighbour(m, own, dir);
     if (k < 0 || k == static_cast<std::int32_t>(goal) || Visited(m, static_cast<std::uint32_t>(k))) continue;
-    if (!Marked(m, static_cast<std::uint32_t>(k)) && AxisOf(dir) != 2) Suspect(m, static_cast<std::uint32_t>(k));
+    if (!Marked(m, static_cast<std::uint32_t>(k))) {
+      if (AxisOf(dir) != 2) {
+        Suspect(m, static_cast<std::uint32_t>(k));
+      } else {  // a plate seen over or under: the cells beside it are suspected
+        for (int b = 0; b < 4; ++b) {
+          const std::int32_t j = Neighbour(m, static_cast<std::uint32_t>(k), static_cast<Dir>(b));
+          if (j >= 0 && !Visited(m, static_cast<std::uint32_t>(j))) SetPlate(m, static_cast<std::uint32_t>(j), true);
+        }
+      }
+    }
     Mark(m, static_cast<std::uint32_t>(k));
   }
 }
 
-// A new breadth-first search from the goal cell (a decision of its own: it
-// clears every cell's distance).
-void StartSearch(PlanMap& m, std::uint32_t goal, std::uint8_t tier) {
+// The Manhattan distance in cells between cells a and b.
+std::uint32_t CellDistance(const PlanMap& m, std::uint32_t a, std::uint32_t b) {
+  const std::uint32_t nx = m.n[0];
+  const std::uint32_t ny = m.n[1];
+  const std::uint32_t ax = a % nx, ay = (a / nx) % ny, az = a / nx / ny;
+  const std::uint32_t bx = b % nx, by = (b / nx) % ny, bz = b / nx / ny;
+  return (ax > bx ? ax - bx : bx - ax) + (ay > by ? ay - by : by - ay) + (az > bz ? az - bz : bz - az);
+}
+
+// A new A* search from the goal cell toward `to`, the UAV's (a decision of its
+// own: it clears every cell's distance).
+void StartSearch(PlanMap& m, std::uint32_t goal, std::uint32_t to, std::uint8_t tier, bool wide) {
   m.tier = tier;
+  m.search_wide = wide;
   std::uint16_t* const words = m.words;  // (a store may alias the header: locals)
   const std::uint32_t nibble_words = m.visited_at;
   for (std::uint32_t w = 0; w < nibble_words; ++w) words[w] = static_cast<std::uint16_t>(words[w] | 0x3333u);
   SetNibble(m, goal, 0);  // distance 0, never marked or suspected
   m.words[m.queue_at] = static_cast<std::uint16_t>(goal);
   m.queue_head = 0;
-  m.queue_tail = 1;
+  m.queue_size = 1;
+  m.queue_near = 1;
+  m.search_f = wide ? 0u : CellDistance(m, goal, to);
+  m.search_to = static_cast<std::int32_t>(to);
   m.next = -1;
   m.search = kSearchRunning;
 }
 
 enum class SearchResult : std::uint8_t { kRunning, kFound, kNoPath, kOverflow };
 
-// Expands at most `budget` cells. The UAV's own cell is reached even when it
-// is marked; a cell flown through is free whatever is marked there. (Each
-// expansion decodes its cell once: a decision's instructions are bounded by
-// kMapBudget expansions, docs/algorithm.md §12.)
-SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
-  if (Label(m, own) != kUnreached) return SearchResult::kFound;
+// Expands at most `budget` cells of the A* search from the goal toward the
+// cell it heads for (the UAV's), with the Manhattan distance to it as the
+// heuristic h. Moves cost one cell each, so a cell's f = g + h is its
+// parent's or two more: the queue holds two buckets, the least f at the
+// front (last in, first out: the deepest first, which in open space expands
+// little more than the way itself) and f + 2 at the back. A cell's label is
+// its g mod 3; g and the parity of its Manhattan distance from the goal
+// agree, and a queued g is at most 2 over the least, so a label also tells
+// whether a new way to a queued cell is shorter (docs/algorithm.md §12). When
+// it stops at the UAV's cell, that cell and every cell on a descent of the
+// labels from it have their least g: the descent is a shortest way. The
+// UAV's own cell is reached even when it is marked; a cell flown through is
+// free whatever is marked there. (A decision's instructions are bounded by
+// kMapBudget expansions.)
+SearchResult RunSearch(PlanMap& m, int budget) {
+  const auto to = static_cast<std::uint32_t>(m.search_to);
   // locals: a store into the words may alias the header's 16-bit fields, so
   // the loop reads none of them
   std::uint16_t* const words = m.words;
@@ -276,65 +325,101 @@ SearchResult RunSearch(PlanMap& m, std::uint32_t own, int budget) {
   std::uint16_t* const queue = m.words + m.queue_at;
   const std::uint32_t cap = m.queue_cap;
   std::uint32_t head = m.queue_head;
-  std::uint32_t tail = m.queue_tail;
-  std::uint32_t head_at = head % cap;  // the ring positions, kept without a division a cell
-  std::uint32_t tail_at = tail % cap;
-  const unsigned occupied = m.tier == 2 ? kMarked : kMarked | kSuspect;
+  std::uint32_t size = m.queue_size;
+  std::uint32_t near = m.queue_near;
+  std::uint32_t f = m.search_f;
+  const unsigned occupied = m.tier >= 2 ? kMarked : kMarked | kSuspect;
+  const std::uint16_t* const plate = m.tier == 2 ? m.words + m.plate_at : nullptr;  // the third tier's
   const std::uint32_t nx = m.n[0];
   const std::uint32_t ny = m.n[1];
   const std::uint32_t nz = m.n[2];
   const std::uint32_t nxy = nx * ny;
+  const std::uint32_t tx = to % nx;
+  const std::uint32_t ty = (to / nx) % ny;
+  const std::uint32_t tz = to / nxy;
+  const bool wide = m.search_wide;  // breadth-first: h = 0, a bucket per g
   // the second tier probes over and under where the UAV is: a suspected cell
   // counts as free only in the UAV's own column and the four beside it
   const bool probe = m.tier == 1;
-  const std::uint32_t ox = own % nx;
-  const std::uint32_t oy = (own / nx) % ny;
   SearchResult result = SearchResult::kRunning;
   unsigned label = 0;
-  // one neighbour u (at ux, uy) of the cell expanded: false when the search stops
-  auto visit = [&](std::uint32_t u, std::uint32_t ux, std::uint32_t uy) {
+  // one neighbour u (at ux, uy) of the cell expanded, `nearer` when u is a
+  // cell nearer `to` (its f is the bucket's): false when the search stops
+  auto visit = [&](std::uint32_t u, std::uint32_t ux, std::uint32_t uy, bool nearer) {
     const unsigned shift = (u & 3u) * 4u;
     const unsigned w = words[u >> 2];
     const unsigned v = (w >> shift) & 0xFu;
-    if ((v & 3u) != kUnreached) return true;
-    if ((v & occupied) && u != own && !((visited[u >> 4] >> (u & 15u)) & 1u)) {
+    const unsigned had = v & 3u;
+    // reached before: with g two less (its label one more, mod 3) or the same,
+    // it stays; with g two more (its label two more) this way is shorter
+    // (breadth-first, a cell reached before is never further)
+    if (had != kUnreached && (wide || had != (label + 2u) % 3u)) return true;
+    const bool blocked = (v & occupied) || (plate && ((plate[u >> 4] >> (u & 15u)) & 1u));
+    if (blocked && u != to && !((visited[u >> 4] >> (u & 15u)) & 1u)) {
       if (!probe || (v & kMarked)) return true;
-      if ((ux > ox ? ux - ox : ox - ux) + (uy > oy ? uy - oy : oy - uy) > 1) return true;
-    }
-    if (u != own && tail - head >= cap) {
-      result = SearchResult::kOverflow;
-      return false;
+      if ((ux > tx ? ux - tx : tx - ux) + (uy > ty ? uy - ty : ty - uy) > 1) return true;
     }
     words[u >> 2] = static_cast<std::uint16_t>((w & ~(3u << shift)) | (label << shift));
-    if (u == own) {  // its own cell is where it is, whatever was marked there
+    if (u == to && (nearer || wide)) {  // at the least f: no way to it is shorter
       result = SearchResult::kFound;
       return false;
     }
-    queue[tail_at] = static_cast<std::uint16_t>(u);
-    ++tail;
-    if (++tail_at == cap) tail_at = 0;
+    if (size >= cap) {
+      result = SearchResult::kOverflow;
+      return false;
+    }
+    if (nearer) {  // the front, the bucket expanded now
+      head = head == 0 ? cap - 1 : head - 1;
+      queue[head] = static_cast<std::uint16_t>(u);
+      ++near;
+    } else {  // the back, the next bucket
+      const std::uint32_t back = head + size;
+      queue[back >= cap ? back - cap : back] = static_cast<std::uint16_t>(u);
+    }
+    ++size;
     return true;
   };
-  for (; budget > 0 && head != tail; --budget) {
-    const std::uint32_t k = queue[head_at];
-    ++head;
-    if (++head_at == cap) head_at = 0;
-    const unsigned here = (words[k >> 2] >> ((k & 3u) * 4u)) & 3u;  // 0 .. 2: k was reached
-    label = here == 2u ? 0u : here + 1u;
+  for (; budget > 0; --budget) {
+    if (near == 0) {  // the bucket is spent: the next one's f
+      if (size == 0) {
+        result = SearchResult::kNoPath;
+        break;
+      }
+      near = size;
+      f += wide ? 1u : 2u;
+      if (((words[to >> 2] >> ((to & 3u) * 4u)) & 3u) != kUnreached) {  // queued at this f: the least
+        result = SearchResult::kFound;
+        break;
+      }
+    }
+    const std::uint32_t k = queue[head];
+    if (++head == cap) head = 0;
+    --size;
+    --near;
     const std::uint32_t x = k % nx;
     const std::uint32_t yz = k / nx;
     const std::uint32_t y = yz % ny;
     const std::uint32_t z = yz / ny;
-    if (x + 1 < nx && !visit(k + 1, x + 1, y)) break;
-    if (x > 0 && !visit(k - 1, x - 1, y)) break;
-    if (y + 1 < ny && !visit(k + nx, x, y + 1)) break;
-    if (y > 0 && !visit(k - nx, x, y - 1)) break;
-    if (z + 1 < nz && !visit(k + nxy, x, y)) break;
-    if (z > 0 && !visit(k - nxy, x, y)) break;
+    const std::uint32_t dx = x > tx ? x - tx : tx - x;
+    const std::uint32_t dy = y > ty ? y - ty : ty - y;
+    const std::uint32_t dz = z > tz ? z - tz : tz - z;
+    const std::uint32_t g = wide ? f : f - (dx + dy + dz);
+    const unsigned here = (words[k >> 2] >> ((k & 3u) * 4u)) & 3u;
+    // queued again at a less g after it was queued at this f: expanded already
+    if (here != g % 3u) continue;
+    label = here == 2u ? 0u : here + 1u;
+    const bool a = !wide;  // (breadth-first, every cell goes to the next bucket)
+    if (x + 1 < nx && !visit(k + 1, x + 1, y, a && x < tx)) break;
+    if (x > 0 && !visit(k - 1, x - 1, y, a && x > tx)) break;
+    if (y + 1 < ny && !visit(k + nx, x, y + 1, a && y < ty)) break;
+    if (y > 0 && !visit(k - nx, x, y - 1, a && y > ty)) break;
+    if (z + 1 < nz && !visit(k + nxy, x, y, a && z < tz)) break;
+    if (z > 0 && !visit(k - nxy, x, y, a && z > tz)) break;
   }
   m.queue_head = head;
-  m.queue_tail = tail;
-  if (result == SearchResult::kRunning && head == tail) result = SearchResult::kNoPath;
+  m.queue_size = size;
+  m.queue_near = near;
+  m.search_f = f;
   return result;
 }
 
@@ -361,7 +446,8 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
     const std::int32_t j = Neighbour(m, own, d);
     if (j < 0) continue;
     const std::uint8_t v = Nibble(m, static_cast<std::uint32_t>(j));
-    if ((!(v & occupied) || Visited(m, static_cast<std::uint32_t>(j))) && (v & 3u) == lower) return j;
+    const bool blocked = (v & occupied) || (m.tier == 2 && Plate(m, static_cast<std::uint32_t>(j)));
+    if ((!blocked || Visited(m, static_cast<std::uint32_t>(j))) && (v & 3u) == lower) return j;
   }
   return -1;
 }
@@ -411,6 +497,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     link.since_best = 0;
     if (link.plan) {  // a new distance field
       link.plan->search = kSearchIdle;
+      link.plan->search_wide = false;
       link.plan->tier = 0;
       link.plan->failures = 0;
     }
@@ -445,6 +532,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       return false;
     }
     m.engaged = true;
+    m.search_wide = false;
     m.decisions = 0;
     m.failures = 0;
     m.search = kSearchIdle;
@@ -498,18 +586,23 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // a decision of its own: clearing the distances (and forgetting the marks)
     // costs as much as a budget of expansions
     if (m.search == kSearchForget) ForgetMarks(m);
-    StartSearch(m, goal_cell, m.tier);
+    // (once an A* queue overflowed, the engagement searches breadth-first)
+    StartSearch(m, goal_cell, own, m.tier, m.search == kSearchWide || m.search_wide);
     *out = Hover(cls);
     return true;
   }
-  switch (RunSearch(m, own, kMapBudget)) {
+  switch (RunSearch(m, kMapBudget)) {
     case SearchResult::kRunning: break;
     case SearchResult::kFound: m.search = kSearchReady; break;
     case SearchResult::kOverflow:
+      if (!m.search_wide) {  // the A* queue is full: breadth-first, whose queue is a shell
+        m.search = kSearchWide;
+        break;
+      }
       Disengage(state, link, kMapRest);
       return false;
     case SearchResult::kNoPath:
-      if (m.tier < 2) {  // no way at this altitude: over or under here; then anywhere
+      if (m.tier < 3) {  // no way at this altitude: over or under here; then past plates; then anywhere
         m.tier = static_cast<std::uint8_t>(m.tier + 1);
         m.search = kSearchIdle;
         break;

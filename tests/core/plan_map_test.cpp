@@ -163,5 +163,34 @@ TEST(PlanMap, TheMapFindsTheWayOutOfADeadEndTheGoalLiesBeyond) {
   EXPECT_TRUE(leader.GuardIntact());
 }
 
+// A ceiling across the arena with one opening of a metre, far to the side of
+// where the UAV meets it, and the goal above it (docs/algorithm.md §12): the
+// A* search heads for the UAV, so a new mark costs a decision or two of
+// hovering, not a search of the whole arena, and the third tier tries the
+// plate one cell in two.
+TEST(PlanMap, ACeilingsFarOpeningIsFoundCheaply) {
+  const std::vector<Box> ceiling = {{{2.0, -4.0, 1.6}, {10.0, -3.5, 1.8}},   // y below the opening
+                                    {{2.0, -2.5, 1.6}, {10.0, 4.0, 1.8}},    // y above it
+                                    {{2.0, -3.5, 1.6}, {3.0, -2.5, 1.8}},    // x before it
+                                    {{4.0, -3.5, 1.6}, {10.0, -2.5, 1.8}},   // x after it
+                                    {{7.6, -4.0, 0.0}, {7.8, 4.0, 1.6}}};    // the lower level's far wall
+  MappedLeader leader({0, 0, 1.2}, {8.5, 0, 2.4}, ceiling, 4096);
+  int ticks = 0, hovering = 0;
+  bool reached = false;
+  for (; ticks < 40000 && !reached; ++ticks) {
+    const ControllerOutput out = leader.Tick();
+    reached = out.goal_reached;
+    if (leader.workspace.map.plan && leader.plan.engaged && !leader.uav.LastMove(out)) ++hovering;
+    for (const Box& b : leader.boxes) ASSERT_FALSE(Inside(leader.uav.state().target, b)) << "tick " << ticks;
+  }
+  EXPECT_TRUE(reached);
+  EXPECT_EQ(leader.asked, 1);
+  // 987 decisions, 209 of them hovering; breadth-first 1,256 and 488, without
+  // the plate tier 1,445 and 387, with neither 2,537 and 1,253
+  EXPECT_LT(ticks, 1150);
+  EXPECT_LT(hovering, 300);
+  EXPECT_TRUE(leader.GuardIntact());
+}
+
 }  // namespace
 }  // namespace triflock::core::testing

@@ -209,6 +209,7 @@ void VisitWorkspace(V& v, core::ControllerWorkspace& w) {
   v("map.cell_m", m.cell_m);
   for (std::uint16_t& c : m.n) v("map.n", c);
   v("map.visited_at", m.visited_at);
+  v("map.plate_at", m.plate_at);
   v("map.ring_at", m.ring_at);
   v("map.ring_cap", m.ring_cap);
   v("map.ring_head", m.ring_head);
@@ -216,7 +217,11 @@ void VisitWorkspace(V& v, core::ControllerWorkspace& w) {
   v("map.queue_at", m.queue_at);
   v("map.queue_cap", m.queue_cap);
   v("map.queue_head", m.queue_head);
-  v("map.queue_tail", m.queue_tail);
+  v("map.queue_size", m.queue_size);
+  v("map.queue_near", m.queue_near);
+  v("map.search_f", m.search_f);
+  v("map.search_to", m.search_to);
+  v("map.search_wide", m.search_wide);
   v("map.next", m.next);
   v("map.decisions", m.decisions);
   v("map.search", m.search);
