@@ -343,6 +343,7 @@ SearchResult RunSearch(PlanMap& m, int budget) {
   const bool probe = m.tier == 1;
   SearchResult result = SearchResult::kRunning;
   unsigned label = 0;
+  unsigned longer = 0;  // the label of a queued cell this way is shorter to (4: none, breadth-first)
   // one neighbour u (at ux, uy) of the cell expanded, `nearer` when u is a
   // cell nearer `to` (its f is the bucket's): false when the search stops
   auto visit = [&](std::uint32_t u, std::uint32_t ux, std::uint32_t uy, bool nearer) {
@@ -353,7 +354,7 @@ SearchResult RunSearch(PlanMap& m, int budget) {
     // reached before: with g two less (its label one more, mod 3) or the same,
     // it stays; with g two more (its label two more) this way is shorter
     // (breadth-first, a cell reached before is never further)
-    if (had != kUnreached && (wide || had != (label + 2u) % 3u)) return true;
+    if (had != kUnreached && had != longer) return true;
     const bool blocked = (v & occupied) || (plate && ((plate[u >> 4] >> (u & 15u)) & 1u));
     if (blocked && u != to && !((visited[u >> 4] >> (u & 15u)) & 1u)) {
       if (!probe || (v & kMarked)) return true;
@@ -408,6 +409,7 @@ SearchResult RunSearch(PlanMap& m, int budget) {
     // queued again at a less g after it was queued at this f: expanded already
     if (here != g % 3u) continue;
     label = here == 2u ? 0u : here + 1u;
+    longer = wide ? 4u : here;  // g_k + 3, two more than this way's g_k + 1
     const bool a = !wide;  // (breadth-first, every cell goes to the next bucket)
     if (x + 1 < nx && !visit(k + 1, x + 1, y, a && x < tx)) break;
     if (x > 0 && !visit(k - 1, x - 1, y, a && x > tx)) break;

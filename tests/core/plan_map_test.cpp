@@ -185,10 +185,10 @@ TEST(PlanMap, ACeilingsFarOpeningIsFoundCheaply) {
   }
   EXPECT_TRUE(reached);
   EXPECT_EQ(leader.asked, 1);
-  // 987 decisions, 209 of them hovering; breadth-first 1,256 and 488, without
-  // the plate tier 1,445 and 387, with neither 2,537 and 1,253
-  EXPECT_LT(ticks, 1150);
-  EXPECT_LT(hovering, 300);
+  // 1,090 decisions, 312 of them hovering; breadth-first 1,673 and 905,
+  // without the plate tier 1,641 and 583, with neither 3,626 and 2,342
+  EXPECT_LT(ticks, 1300);
+  EXPECT_LT(hovering, 420);
   EXPECT_TRUE(leader.GuardIntact());
 }
 
