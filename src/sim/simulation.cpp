@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "observer.hpp"
 #include "obstacle_index.hpp"
@@ -65,8 +66,9 @@ SwarmState::SwarmState(const World& world) {
 // The stages of a step and the data they share: the swarm's state and the
 // observer's hints to the next step's sensing.
 struct Simulation::Stages {
-  Stages(const World& world, int threads)
-      : pool(threads),
+  Stages(const World& world, int threads, std::size_t block_size)
+      : block(block_size),
+        pool(threads),
         state(world),
         hints(static_cast<std::size_t>(world.count)),
         sensing(world, pool.size()),
@@ -76,13 +78,14 @@ struct Simulation::Stages {
         observer(world, pool.size()),
         blocks(static_cast<std::size_t>(pool.size())) {
     for (Block& b : blocks) {
-      b.inputs.resize(kBlock);
-      b.outputs.resize(kBlock);
-      if (beacons.enabled()) b.heard.resize(kBlock * core::kMaxBeacons);
+      b.inputs.resize(block);
+      b.outputs.resize(block);
+      if (beacons.enabled()) b.heard.resize(block * core::kMaxBeacons);
     }
     failing_now.reserve(world.failures.size());
   }
 
+  std::size_t block;  // UAVs sensed, controlled and integrated together: kBlock, or all (WholeSwarm)
   ThreadPool pool;
   SwarmState state;
   SensingHints hints;  // left by the observer (and pair sweep) for the next step's sensing
@@ -93,15 +96,19 @@ struct Simulation::Stages {
   Observer observer;
   // one thread's block of controller inputs and outputs, and the time it spent
   struct alignas(64) Block {
-    std::vector<core::ControllerInput> inputs;    // kBlock
-    std::vector<core::ControllerOutput> outputs;  // kBlock
-    std::vector<core::Beacon> heard;              // kBlock x core::kMaxBeacons, with beacons
+    std::vector<core::ControllerInput> inputs;    // block
+    std::vector<core::ControllerOutput> outputs;  // block
+    std::vector<core::Beacon> heard;              // block x core::kMaxBeacons, with beacons
     double sense = 0.0, control = 0.0, integrate = 0.0;  // s, since the start
   };
   std::vector<Block> blocks;  // one per thread
   // faults.uav_failures: the next to start, and the UAVs failing at this step
   std::size_t next_failure = 0;
   std::vector<std::int32_t> failing_now;
+  std::vector<std::int32_t> asked_to_fail;  // Fail(): at the next step
+  // set_kinematics_record: count x 3 each, at fixed addresses (empty: off)
+  std::vector<double> recorded_position;
+  std::vector<double> recorded_velocity;
 };
 
 Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmController> controller)
@@ -110,7 +117,10 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
   if (world.max_steps > std::numeric_limits<std::int32_t>::max()) {
     throw std::invalid_argument("sim.max_time / sim.dt: at most 2^31 - 1 steps");
   }
-  stages_ = std::make_unique<Stages>(world, threads);
+  // a controller that decides for the whole swarm at once flies it on one thread, in one block
+  const bool whole = controller_->WholeSwarm();
+  stages_ = std::make_unique<Stages>(world, whole ? 1 : threads,
+                                     whole ? std::max<std::size_t>(1, static_cast<std::size_t>(world.count)) : kBlock);
   // the swarm metrics' neighbour pairs, found by the contact sweep where it can
   const SwarmMetricParams p = SwarmMetricParamsOf(world_);
   stages_->grid.ListNeighbours(p.neighbour_range_m, p.contact_m);
@@ -136,6 +146,54 @@ void Simulation::set_swarm_metrics(bool on) {
 }
 bool Simulation::MissionAccomplished() const { return stages_->observer.MissionAccomplished(stages_->state); }
 
+void Simulation::Fail(std::int32_t uav) {
+  if (uav < 0 || uav >= world_.count) throw std::out_of_range("no UAV " + std::to_string(uav));
+  SwarmState& st = stages_->state;
+  if (st.landing_z.empty()) st.landing_z.assign(static_cast<std::size_t>(world_.count), 0.0);
+  stages_->asked_to_fail.push_back(uav);
+}
+
+void Simulation::set_kinematics_record(bool on) {
+  Stages& s = *stages_;
+  if (!on) {
+    s.recorded_position = {};
+    s.recorded_velocity = {};
+    return;
+  }
+  if (!s.recorded_position.empty()) return;
+  const auto n = static_cast<std::size_t>(world_.count);
+  s.recorded_position.resize(3 * n);
+  s.recorded_velocity.assign(3 * n, 0.0);
+  RecordKinematics(false);
+}
+
+const double* Simulation::recorded_positions() const {
+  return stages_->recorded_position.empty() ? nullptr : stages_->recorded_position.data();
+}
+const double* Simulation::recorded_velocities() const {
+  return stages_->recorded_velocity.empty() ? nullptr : stages_->recorded_velocity.data();
+}
+
+void Simulation::RecordKinematics(bool stepped) {
+  // after the swap of a step the next-position arrays still hold the positions
+  // before it (until the UAV grid's Build reuses them)
+  SwarmState& st = stages_->state;
+  double* p = stages_->recorded_position.data();
+  double* v = stages_->recorded_velocity.data();
+  const double inv_dt = 1.0 / world_.def.sim.dt;
+  const auto n = static_cast<std::size_t>(world_.count);
+  for (std::size_t i = 0; i < n; ++i) {
+    p[3 * i] = st.x[i];
+    p[3 * i + 1] = st.y[i];
+    p[3 * i + 2] = st.z[i];
+    if (stepped) {
+      v[3 * i] = (st.x[i] - st.next_x[i]) * inv_dt;
+      v[3 * i + 1] = (st.y[i] - st.next_y[i]) * inv_dt;
+      v[3 * i + 2] = (st.z[i] - st.next_z[i]) * inv_dt;
+    }
+  }
+}
+
 void Simulation::Step() {
   if (finished_) return;
   Stages& s = *stages_;
@@ -153,6 +211,7 @@ void Simulation::Step() {
   s.state.y.swap(s.state.next_y);
   s.state.z.swap(s.state.next_z);
   ++step_;
+  if (!s.recorded_position.empty()) RecordKinematics(true);
   // observe at the new positions: the grid, the pair sweep and the per-UAV
   // metrics, which leave the hints for the next step's sensing
   s.grid.Build(s.state, step_);
@@ -180,9 +239,7 @@ void Simulation::StartFailures() {
   Stages& s = *stages_;
   SwarmState& st = s.state;
   s.failing_now.clear();
-  for (; s.next_failure < world_.failures.size() && world_.failures[s.next_failure].step <= step_; ++s.next_failure) {
-    const auto i = static_cast<std::size_t>(world_.failures[s.next_failure].uav);
-    if (st.failed[i]) continue;
+  auto start = [&](std::size_t i) {
     st.failed[i] = kFailing;
     s.failing_now.push_back(static_cast<std::int32_t>(i));
     // rest on the highest box top under the UAV, or the floor
@@ -194,7 +251,17 @@ void Simulation::StartFailures() {
     }
     st.landing_z[i] = std::min(z, rest + world_.def.uav.radius);
     s.observer.Fail(step_, i);
+  };
+  for (; s.next_failure < world_.failures.size() && world_.failures[s.next_failure].step <= step_; ++s.next_failure) {
+    const auto i = static_cast<std::size_t>(world_.failures[s.next_failure].uav);
+    if (!st.failed[i]) start(i);
   }
+  // then those Fail() asked for, in the order asked
+  for (std::int32_t uav : s.asked_to_fail) {
+    const auto i = static_cast<std::size_t>(uav);
+    if (!st.failed[i]) start(i);
+  }
+  s.asked_to_fail.clear();
 }
 
 void Simulation::SenseThinkIntegrate() {
@@ -212,8 +279,9 @@ void Simulation::SenseThinkIntegrate() {
     core::ControllerInput* in = blk.inputs.data();
     core::ControllerOutput* out = blk.outputs.data();
 
-    for (auto b = static_cast<std::size_t>(begin); b < static_cast<std::size_t>(end); b += kBlock) {
-      const std::size_t e = std::min(static_cast<std::size_t>(end), b + kBlock);
+    const std::size_t block = s.block;
+    for (auto b = static_cast<std::size_t>(begin); b < static_cast<std::size_t>(end); b += block) {
+      const std::size_t e = std::min(static_cast<std::size_t>(end), b + block);
       const auto t0 = Clock::now();
       s.sensing.Block(st, s.grid, s.hints, step_, b, e, in, thread);
       // think: deliver the message due now (at most one), then tick the controllers

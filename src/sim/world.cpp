@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "triflock/core/assert.hpp"
 #include "triflock/core/rules.hpp"
@@ -212,6 +213,26 @@ World BuildWorld(const WorldDef& def) {
   w.individual = std::move(last);
   FinishWorld(w);
   return w;
+}
+
+void SetGoal(World& world, std::int32_t uav, Vec3 goal) {
+  if (uav < 0 || uav >= world.count) throw std::out_of_range("no UAV " + std::to_string(uav));
+  if (world.TeamFirst(uav) == uav) {
+    const auto team = static_cast<std::size_t>(world.team_of[static_cast<std::size_t>(uav)]);
+    const auto last = static_cast<std::size_t>(world.team_waypoint_start[team + 1] - 1);
+    world.waypoints[last] = goal;
+    world.core_waypoints[last] = core::ToCore(goal);
+    return;
+  }
+  if (world.has_individual.empty()) world.has_individual.assign(static_cast<std::size_t>(world.count), 0);
+  auto it = std::lower_bound(world.individual.begin(), world.individual.end(), uav,
+                             [](const IndividualGoal& g, std::int32_t id) { return g.uav < id; });
+  if (it != world.individual.end() && it->uav == uav) {
+    it->goal = goal;
+  } else {
+    world.individual.insert(it, IndividualGoal{uav, goal});
+  }
+  world.has_individual[static_cast<std::size_t>(uav)] = 1;
 }
 
 World BuildGroupWorld(const WorldDef& base, std::span<const GroupDef> groups) {

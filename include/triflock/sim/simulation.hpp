@@ -138,6 +138,19 @@ class Simulation {
   // and last_summary() carry none. Only for measuring their cost (`triflock
   // bench --swarm-metrics`): call before the first Step. The flight is the same.
   void set_swarm_metrics(bool on);
+  // Fails UAV `uav` at the next step as faults.uav_failures would: it comes
+  // down and stays (the Python module's fail, docs/python.md). A UAV that has
+  // failed already stays as it is. Throws std::out_of_range for a bad id.
+  void Fail(std::int32_t uav);
+  // Keeps the positions and the velocities over the last step in one count x 3
+  // block each (x, y, z a row) at a fixed address, written at the end of every
+  // step: what the Python module's arrays view (docs/python.md). The per-UAV
+  // arrays below are double-buffered and swap every step, so no view of them
+  // stays current. Off by default (the step writes nothing more); the flight is
+  // the same either way.
+  void set_kinematics_record(bool on);
+  const double* recorded_positions() const;   // m, count x 3; null unless recording
+  const double* recorded_velocities() const;  // m/s, count x 3 (0 before the first step); null unless recording
   // every UAV reached its goal, or the time is up
   bool Finished() const { return finished_; }
   bool MissionAccomplished() const;
@@ -171,6 +184,7 @@ class Simulation {
   struct Stages;  // the stages and the data they share (simulation.cpp)
   void StartFailures();
   void SenseThinkIntegrate();
+  void RecordKinematics(bool stepped);
 
   const World& world_;
   std::unique_ptr<SwarmController> controller_;

@@ -2,8 +2,9 @@
 // Simulation::Step calls once per block of UAVs to turn each UAV's sensor
 // readings and received messages into a commanded coordinate. The simulator
 // never looks inside. EpbhaSwarm (triflock::core's controller on every UAV) is
-// the one algorithm behind it (bench/decision_replay.cpp runs the same
-// controller through it to record its decisions). ARGoS-style: a controller
+// the paper's algorithm behind it (bench/decision_replay.cpp runs the same
+// controller through it to record its decisions); the Python module puts a
+// Python function behind it (python/src/callback_swarm.hpp, docs/python.md). ARGoS-style: a controller
 // sees only its sensors and actuators.
 #pragma once
 
@@ -34,6 +35,11 @@ class SwarmController {
     (void)uav;
     return nullptr;
   }
+  // true: Step gets every UAV in one call a step (begin 0, end count), on one
+  // thread: a controller that decides for the whole swarm at once, such as the
+  // Python module's callback (docs/python.md). The simulator then flies on one
+  // thread, whatever it was asked for.
+  virtual bool WholeSwarm() const { return false; }
 };
 
 // The paper's algorithm: triflock::core's controller on every UAV.

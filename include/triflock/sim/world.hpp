@@ -1,6 +1,7 @@
 // The immutable model of one flight, built once from a WorldDef: obstacle
 // boxes and their spatial index, every UAV's controller parameters, the
-// formation trees and the start positions. Nothing in it changes while flying.
+// formation trees and the start positions. Nothing in it changes while flying,
+// but the goals SetGoal changes between steps.
 //
 // A world holds one or more teams. A scenario (format 1) is one team rooted at
 // UAV 0; BuildGroupWorld makes many independent teams, each a small formation
@@ -162,6 +163,14 @@ std::vector<Vec3> StartPositions(const WorldDef& def);
 
 // Builds the model. The WorldDef must be valid (triflock::scenario validates it).
 World BuildWorld(const WorldDef& def);
+
+// Changes UAV `uav`'s goal between two steps (the Python module's set_goal,
+// docs/python.md): the team goal (its team's last waypoint) when `uav` leads
+// its team in the plan, else its individual goal (as mission.individual),
+// flown to once the formation dissolves. The controllers read goals from the
+// world at every tick. world.def keeps the scenario's goals. Throws
+// std::out_of_range for a bad id.
+void SetGoal(World& world, std::int32_t uav, Vec3 goal);
 
 // One independent team of a group world.
 struct GroupDef {
