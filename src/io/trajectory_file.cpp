@@ -251,8 +251,9 @@ void Hdf5TrajectoryWriter::Create(std::int32_t uav_count, double dt, std::int32_
     const hsize_t initial = 0, unlimited = H5S_UNLIMITED, chunk = kH5ChunkRows;
     Handle space(H5Screate_simple(1, &initial, &unlimited), H5Sclose);
     Handle create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    // no modification times in the datasets' headers: the same flight, the same bytes
     if (space.id < 0 || create.id < 0 || H5Pset_chunk(create.id, 1, &chunk) < 0 || H5Pset_shuffle(create.id) < 0 ||
-        H5Pset_deflate(create.id, kH5DeflateLevel) < 0) {
+        H5Pset_deflate(create.id, kH5DeflateLevel) < 0 || H5Pset_obj_track_times(create.id, false) < 0) {
       Fail("cannot create");
     }
     datasets_[c] = H5Dcreate2(file_, kColumns[c], FileType(c), space.id, H5P_DEFAULT, create.id, H5P_DEFAULT);
