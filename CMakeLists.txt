@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TRIFLOCK_BUILD_TESTS "Build the test suite" ON)
 option(TRIFLOCK_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(TRIFLOCK_PYTHON "Build the Python module (docs/python.md; skipped when pybind11 is not found)" ON)
 
 option(TRIFLOCK_FUZZ "Build the libFuzzer target fuzz/scenario_fuzz (needs clang; instruments every library)" OFF)
 if(TRIFLOCK_FUZZ)
@@ -95,6 +96,9 @@ add_executable(triflock ${TRIFLOCK_APP_SOURCES})
 target_link_libraries(triflock PRIVATE triflock_io triflock_scenario triflock_sim triflock_trace CLI11::CLI11)
 target_compile_options(triflock PRIVATE ${TRIFLOCK_WARNINGS})
 
+if(TRIFLOCK_PYTHON)
+  add_subdirectory(python)
+endif()
 if(TRIFLOCK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
