@@ -28,3 +28,19 @@ set_tests_properties(golden_hashes PROPERTIES TIMEOUT 600)
 add_test(NAME golden_hashes_memoryless COMMAND ${PROJECT_SOURCE_DIR}/tools/golden.sh --set planner.memory_kib=0
          --hashes ${PROJECT_SOURCE_DIR}/tests/golden/hashes-memoryless.txt $<TARGET_FILE:triflock>)
 set_tests_properties(golden_hashes_memoryless PROPERTIES TIMEOUT 600)
+
+# the Python module's tests (tests/python, docs/python.md), when the module is built and
+# Debian's pytest is found (python3-pytest; the quick start installs it)
+if(TARGET _triflock)
+  execute_process(COMMAND ${TRIFLOCK_PYTHON_EXECUTABLE} -c "import pytest, pandas"
+                  RESULT_VARIABLE _triflock_no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(_triflock_no_pytest)
+    message(STATUS "triflock Python tests: skipped (pytest or pandas not found: apt-get install python3-pytest "
+                   "python3-pandas, as tools/quickstart.sh does)")
+  else()
+    add_test(NAME python COMMAND ${TRIFLOCK_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python PROPERTIES TIMEOUT 600
+                         ENVIRONMENT "PYTHONPATH=${TRIFLOCK_PYTHON_PATH};PYTHONDONTWRITEBYTECODE=1")
+  endif()
+endif()
