@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the whole test suite (unit, scenario, end-to-end and browser tests), then the controller
+# Runs the whole test suite (unit, scenario, end-to-end, browser and Python tests), then the controller
 # core on its Cortex-M4F target under qemu: the smoke flight and the shipped flights' traces
 # replayed bit for bit (tools/firmware.sh, which installs the cross toolchain and qemu when
 # missing, about 0.9 GB). Expects tools/quickstart.sh to have installed the other packages.
