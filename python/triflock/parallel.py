@@ -14,6 +14,8 @@ hovers. One env step flies `steps_per_action` simulator steps (default: the time
 lattice step takes at uav.speed) toward it.
 """
 
+import weakref
+
 import numpy as np
 
 from ._triflock import MODES, SENSORS, Simulation
@@ -102,7 +104,11 @@ class ParallelEnv:
     def reset(self, seed=None, options=None):
         """A new flight (seed: the scenario's seed if None). One hovering step is flown
         first, so that the first observations hold sensor readings."""
-        self.sim = Simulation(self.scenario, threads=self.threads, seed=seed, controller=self._controller)
+        # the controller holds the env weakly: the simulation holds the controller, and a strong
+        # reference back would be a cycle through C++ that Python's collector cannot see
+        env = weakref.ref(self)
+        self.sim = Simulation(self.scenario, threads=self.threads, seed=seed,
+                              controller=lambda obs: env()._controller(obs))
         self._targets = None
         self._env_steps = 0
         self.agents = list(self.possible_agents)

@@ -1,4 +1,7 @@
 # ParallelEnv: PettingZoo's parallel-API conventions, without PettingZoo.
+import gc
+import weakref
+
 import numpy as np
 import pytest
 
@@ -58,3 +61,13 @@ def test_the_same_seed_the_same_episode(free_space):
         return env.state()
 
     assert np.array_equal(episode(), episode())
+
+
+def test_an_env_is_freed_when_dropped(free_space):
+    env = triflock.ParallelEnv(free_space)
+    env.reset()
+    env.step({})
+    dead = weakref.ref(env)
+    del env
+    gc.collect()
+    assert dead() is None
