@@ -116,7 +116,7 @@ bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec
     if (count > kMaxCells) return false;
   }
   const std::uint32_t nibble_words = (count + 3u) / 4u;
-  const std::uint32_t visited_words = 2u * ((count + 15u) / 16u);  // flown through; beside a plate
+  const std::uint32_t visited_words = 2u * ((count + 15u) / 16u);  // flown through; presumed occupied
   // an A* search's open cells are the surface of the box between goal and
   // UAV, or more round what blocks it: the queue gets a tenth of the cells,
   // and of what is left up to a quarter; the marks get the rest (up to one a
@@ -132,7 +132,7 @@ bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec
   const std::uint32_t ring = spare < count ? spare : count;
   m.cell_m = static_cast<float>(c);
   m.visited_at = nibble_words;
-  m.plate_at = nibble_words + visited_words / 2u;
+  m.presumed_at = nibble_words + visited_words / 2u;
   m.ring_at = nibble_words + visited_words;
   m.ring_cap = ring;
   m.queue_at = m.ring_at + ring;
@@ -149,9 +149,9 @@ void SetVisited(PlanMap& m, std::uint32_t k, bool on) {
   w = static_cast<std::uint16_t>(on ? (w | (1u << (k & 15u))) : (w & ~(1u << (k & 15u))));
 }
 
-bool Plate(const PlanMap& m, std::uint32_t k) { return (m.words[m.plate_at + (k >> 4)] >> (k & 15u)) & 1u; }
-void SetPlate(PlanMap& m, std::uint32_t k, bool on) {
-  std::uint16_t& w = m.words[m.plate_at + (k >> 4)];
+bool Presumed(const PlanMap& m, std::uint32_t k) { return (m.words[m.presumed_at + (k >> 4)] >> (k & 15u)) & 1u; }
+void SetPresumed(PlanMap& m, std::uint32_t k, bool on) {
+  std::uint16_t& w = m.words[m.presumed_at + (k >> 4)];
   w = static_cast<std::uint16_t>(on ? (w | (1u << (k & 15u))) : (w & ~(1u << (k & 15u))));
 }
 
@@ -203,8 +203,8 @@ void ForgetMarks(PlanMap& m) {  // and the suspicions
   std::uint16_t* const words = m.words;  // (a store may alias the header: locals)
   const std::uint32_t nibble_words = m.visited_at;
   for (std::uint32_t w = 0; w < nibble_words; ++w) words[w] = static_cast<std::uint16_t>(words[w] & 0x3333u);
-  const std::uint32_t plate_words = m.visited_at + (m.plate_at - m.visited_at) * 2u;
-  for (std::uint32_t w = m.plate_at; w < plate_words; ++w) words[w] = 0;
+  const std::uint32_t presumed_words = m.visited_at + (m.presumed_at - m.visited_at) * 2u;
+  for (std::uint32_t w = m.presumed_at; w < presumed_words; ++w) words[w] = 0;
 }
 
 void Mark(PlanMap& m, std::uint32_t k) {
@@ -221,10 +221,14 @@ void Mark(PlanMap& m, std::uint32_t k) {
 }
 
 // The column of cell k, all but k itself, is suspected occupied.
+// Below it, the column is also presumed occupied: a wall stands on the floor
+// (the third tier looks for a way over it, or through a plate, not under it).
 void Suspect(PlanMap& m, std::uint32_t k) {
   const std::uint32_t nxy = std::uint32_t{m.n[0]} * m.n[1];
   for (std::uint32_t j = k % nxy; j < nxy * m.n[2]; j += nxy) {
-    if (j != k) SetBits(m, j, kSuspect);
+    if (j == k) continue;
+    SetBits(m, j, kSuspect);
+    if (j < k && !Visited(m, j)) SetPresumed(m, j, true);
   }
 }
 
@@ -246,7 +250,7 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
       const std::int32_t j = Neighbour(m, own, dir);
       if (j >= 0) {
         ClearBits(m, static_cast<std::uint32_t>(j), kSuspect);
-        SetPlate(m, static_cast<std::uint32_t>(j), false);
+        SetPresumed(m, static_cast<std::uint32_t>(j), false);
       }
       continue;
     }
@@ -261,10 +265,10 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
     if (!Marked(m, static_cast<std::uint32_t>(k))) {
       if (AxisOf(dir) != 2) {
         Suspect(m, static_cast<std::uint32_t>(k));
-      } else {  // a plate seen over or under: the cells beside it are suspected
+      } else {  // a plate seen over or under: the cells beside it are presumed occupied
         for (int b = 0; b < 4; ++b) {
           const std::int32_t j = Neighbour(m, static_cast<std::uint32_t>(k), static_cast<Dir>(b));
-          if (j >= 0 && !Visited(m, static_cast<std::uint32_t>(j))) SetPlate(m, static_cast<std::uint32_t>(j), true);
+          if (j >= 0 && !Visited(m, static_cast<std::uint32_t>(j))) SetPresumed(m, static_cast<std::uint32_t>(j), true);
         }
       }
     }
@@ -329,7 +333,7 @@ SearchResult RunSearch(PlanMap& m, int budget) {
   std::uint32_t near = m.queue_near;
   std::uint32_t f = m.search_f;
   const unsigned occupied = m.tier >= 2 ? kMarked : kMarked | kSuspect;
-  const std::uint16_t* const plate = m.tier == 2 ? m.words + m.plate_at : nullptr;  // the third tier's
+  const std::uint16_t* const presumed = m.tier == 2 ? m.words + m.presumed_at : nullptr;  // the third tier's
   const std::uint32_t nx = m.n[0];
   const std::uint32_t ny = m.n[1];
   const std::uint32_t nz = m.n[2];
@@ -355,7 +359,7 @@ SearchResult RunSearch(PlanMap& m, int budget) {
     // it stays; with g two more (its label two more) this way is shorter
     // (breadth-first, a cell reached before is never further)
     if (had != kUnreached && had != longer) return true;
-    const bool blocked = (v & occupied) || (plate && ((plate[u >> 4] >> (u & 15u)) & 1u));
+    const bool blocked = (v & occupied) || (presumed && ((presumed[u >> 4] >> (u & 15u)) & 1u));
     if (blocked && u != to && !((visited[u >> 4] >> (u & 15u)) & 1u)) {
       if (!probe || (v & kMarked)) return true;
       if ((ux > tx ? ux - tx : tx - ux) + (uy > ty ? uy - ty : ty - uy) > 1) return true;
@@ -448,7 +452,7 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
     const std::int32_t j = Neighbour(m, own, d);
     if (j < 0) continue;
     const std::uint8_t v = Nibble(m, static_cast<std::uint32_t>(j));
-    const bool blocked = (v & occupied) || (m.tier == 2 && Plate(m, static_cast<std::uint32_t>(j)));
+    const bool blocked = (v & occupied) || (m.tier == 2 && Presumed(m, static_cast<std::uint32_t>(j)));
     if ((!blocked || Visited(m, static_cast<std::uint32_t>(j))) && (v & 3u) == lower) return j;
   }
   return -1;

@@ -126,7 +126,7 @@ struct PlanMap {
   float cell_m = 0.0f;             // m, a cell's side (a whole number of lattice steps)
   std::uint16_t n[3] = {0, 0, 0};  // cells along x, y, z (0: not laid out yet)
   std::uint32_t visited_at = 0;    // words: where the bits of the cells flown through start
-  std::uint32_t plate_at = 0;      // words: where the bits of the cells suspected beside a plate start
+  std::uint32_t presumed_at = 0;   // words: where the bits of the cells presumed occupied (beside a plate, under a wall) start
   std::uint32_t ring_at = 0;       // words: where the ring of marked cells starts
   std::uint32_t ring_cap = 0;      // marks held at most (then the oldest is forgotten)
   std::uint32_t ring_head = 0;     // slot of the next mark
@@ -142,7 +142,7 @@ struct PlanMap {
   std::int32_t next = -1;          // the cell flown to (its centre), -1: choose one
   std::uint32_t decisions = 0;     // decisions since the map took over
   std::uint8_t search = 0;         // kSearch* (plan_map.cpp)
-  std::uint8_t tier = 0;           // 0: suspected cells count as occupied; 1: but beside the UAV; 2: marks and plates; 3: only marks
+  std::uint8_t tier = 0;           // 0: suspected cells count as occupied; 1: but beside the UAV; 2: marks and presumed cells; 3: only marks
   std::uint8_t failures = 0;       // searches that found no way since the map took over
   std::int16_t held = 0;           // decisions hovering before a cell flown through counts as occupied
   bool engaged = false;            // the map decides the moves

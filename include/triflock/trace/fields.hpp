@@ -209,7 +209,7 @@ void VisitWorkspace(V& v, core::ControllerWorkspace& w) {
   v("map.cell_m", m.cell_m);
   for (std::uint16_t& c : m.n) v("map.n", c);
   v("map.visited_at", m.visited_at);
-  v("map.plate_at", m.plate_at);
+  v("map.presumed_at", m.presumed_at);
   v("map.ring_at", m.ring_at);
   v("map.ring_cap", m.ring_cap);
   v("map.ring_head", m.ring_head);
