@@ -23,6 +23,7 @@
 
 #include <fmt/format.h>
 
+#include "triflock/io/output_error.hpp"
 #include "triflock/io/run_output.hpp"
 #include "triflock/io/trajectory_file.hpp"
 #include "triflock/scenario/scenario.hpp"
@@ -47,15 +48,6 @@ std::uint64_t ParseU64(std::string_view s, std::string_view what) {
   }
   return v;
 }
-
-struct Job {
-  fs::path file;
-  std::string scenario;  // the file's stem
-  std::optional<std::uint64_t> seed;  // passed as --seed
-  std::uint64_t row_seed = 0;
-  int uavs = 0;
-  std::optional<double> optimum_m;
-};
 
 std::string Opt(const std::optional<double>& v, const char* format = "{}") {
   return v ? fmt::format(fmt::runtime(format), *v) : std::string();
@@ -170,13 +162,19 @@ class Progress {
   Clock::time_point start_;
 };
 
-// Flies one job in a child process; fills the row from its run folder.
-SweepRow Fly(const SweepOptions& options, const Job& job) {
+// A row with only what the plan knows (a run that wrote nothing).
+SweepRow PlannedRow(const SweepRun& job) {
   SweepRow row;
   row.scenario = job.scenario;
   row.seed = job.row_seed;
   row.uavs_declared = job.uavs;
   row.optimum_m = job.optimum_m;
+  return row;
+}
+
+// Flies one job in a child process; fills the row from its run folder.
+SweepRow Fly(const SweepOptions& options, const SweepRun& job) {
+  SweepRow row = PlannedRow(job);
   const fs::path dir = options.out / "runs" / fmt::format("{}-s{}", job.scenario, job.row_seed);
   std::error_code ec;
   fs::remove_all(dir, ec);
@@ -379,11 +377,11 @@ nlohmann::ordered_json SweepSummary(const std::vector<SweepRow>& rows) {
   return j;
 }
 
-int RunSweep(const SweepOptions& options) {
+std::vector<SweepRun> PlanSweep(const SweepOptions& options) {
   if (options.paths.empty()) throw std::invalid_argument("sweep: no scenarios given");
   if (options.out.empty()) throw std::invalid_argument("sweep: no output folder (-o)");
   // the scenarios, in order; each loaded once to check it before anything flies
-  std::vector<Job> jobs;
+  std::vector<SweepRun> jobs;
   std::set<std::string> names;
   std::map<fs::path, std::map<std::string, double>> optima;
   auto add = [&](const fs::path& file) {
@@ -396,7 +394,7 @@ int RunSweep(const SweepOptions& options) {
     if (!names.insert(stem).second) {
       throw std::invalid_argument(fmt::format("sweep: two scenarios named {} (run folders would clash)", stem));
     }
-    Job base;
+    SweepRun base;
     base.file = file;
     base.scenario = stem;
     base.uavs = def.swarm.count;
@@ -408,7 +406,7 @@ int RunSweep(const SweepOptions& options) {
       return;
     }
     for (std::uint64_t s = options.seeds->first;; ++s) {
-      Job j = base;
+      SweepRun j = base;
       j.seed = s;
       j.row_seed = s;
       jobs.push_back(j);
@@ -431,8 +429,39 @@ int RunSweep(const SweepOptions& options) {
       throw std::invalid_argument(fmt::format("sweep: {}: no such file or folder", p));
     }
   }
+  return jobs;
+}
 
-  fs::create_directories(options.out / "runs");
+SweepRow FlySweepRun(const SweepOptions& options, const SweepRun& run) {
+  try {
+    return Fly(options, run);
+  } catch (const std::exception& e) {  // the folder could not be made or read: a failed row
+    std::fprintf(stderr, "%s: %s\n", run.scenario.c_str(), e.what());
+    return PlannedRow(run);
+  }
+}
+
+void PrepareSweepOutput(const SweepOptions& options) {
+  std::error_code ec;
+  fs::create_directories(options.out / "runs", ec);
+  if (ec) throw OutputError(options.out / "runs", ec, "cannot create");
+}
+
+int FinishSweep(const SweepOptions& options, const std::vector<SweepRow>& rows, bool interrupted) {
+  WriteFileAtomic(options.out / "sweep.csv", SweepCsv(rows));
+  WriteFileAtomic(options.out / "summary.json", SweepSummary(rows).dump(2) + "\n");
+  if (options.keep != SweepKeep::kAll) {
+    std::error_code ec;
+    fs::remove(options.out / "runs", ec);  // only when empty
+  }
+  if (interrupted) return 130;
+  const bool all_ok = std::all_of(rows.begin(), rows.end(), [](const SweepRow& r) { return r.success; });
+  return all_ok ? 0 : 1;
+}
+
+int RunSweep(const SweepOptions& options) {
+  const std::vector<SweepRun> jobs = PlanSweep(options);
+  PrepareSweepOutput(options);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const auto workers = static_cast<std::size_t>(std::clamp<int>(options.jobs > 0 ? options.jobs : static_cast<int>(cores),
                                                                  1, static_cast<int>(jobs.size())));
@@ -449,17 +478,7 @@ int RunSweep(const SweepOptions& options) {
         if (g_sweep_signal.load() != 0) return;
         const std::size_t k = next.fetch_add(1);
         if (k >= jobs.size()) return;
-        try {
-          rows[k] = Fly(options, jobs[k]);
-        } catch (const std::exception& e) {  // the folder could not be made or read: a failed row
-          std::fprintf(stderr, "%s: %s\n", jobs[k].scenario.c_str(), e.what());
-          SweepRow failed;
-          failed.scenario = jobs[k].scenario;
-          failed.seed = jobs[k].row_seed;
-          failed.uavs_declared = jobs[k].uavs;
-          failed.optimum_m = jobs[k].optimum_m;
-          rows[k] = failed;
-        }
+        rows[k] = FlySweepRun(options, jobs[k]);
         progress.Done(!rows[k]->success);
       }
     });
@@ -473,15 +492,7 @@ int RunSweep(const SweepOptions& options) {
   for (auto& r : rows) {
     if (r) done.push_back(std::move(*r));
   }
-  WriteFileAtomic(options.out / "sweep.csv", SweepCsv(done));
-  WriteFileAtomic(options.out / "summary.json", SweepSummary(done).dump(2) + "\n");
-  if (options.keep != SweepKeep::kAll) {
-    std::error_code ec;
-    fs::remove(options.out / "runs", ec);  // only when empty
-  }
-  if (g_sweep_signal.load() != 0) return 130;
-  const bool all_ok = std::all_of(done.begin(), done.end(), [](const SweepRow& r) { return r.success; });
-  return all_ok ? 0 : 1;
+  return FinishSweep(options, done, g_sweep_signal.load() != 0);
 }
 
 }  // namespace triflock::io

@@ -147,6 +147,16 @@ TEST(SweepCli, BadInputExitsTwo) {
   EXPECT_FALSE(fs::exists(out / "sweep.csv"));
 }
 
+TEST(SweepCli, AnOutputThatCannotBeMadeExitsThreeNamingIt) {
+  const fs::path dir = ScratchDir("sweep-unwritable");
+  fs::create_directories(dir);
+  { std::ofstream(dir / "file") << "not a folder\n"; }
+  ASSERT_TRUE(fs::is_regular_file(dir / "file"));
+  const fs::path out = dir / "file" / "out";
+  EXPECT_EQ(Triflock({"sweep", TinyWorlds().string(), "-o", out.string()}, dir / "log"), 3);
+  EXPECT_NE(ReadFile(dir / "log.stderr").find(out.string()), std::string::npos) << ReadFile(dir / "log.stderr");
+}
+
 TEST(SweepLib, LeaderPathStopsAtTheGivenTime) {
   const fs::path dir = ScratchDir("sweep-path");
   fs::create_directories(dir);

@@ -65,6 +65,33 @@ std::map<std::string, double> ReadWorldsCsv(const std::filesystem::path& folder)
 std::string SweepCsv(const std::vector<SweepRow>& rows);
 nlohmann::ordered_json SweepSummary(const std::vector<SweepRow>& rows);
 
+// One scenario x seed of a sweep, planned before anything flies.
+struct SweepRun {
+  std::filesystem::path file;         // the scenario file
+  std::string scenario;               // the file's stem
+  std::optional<std::uint64_t> seed;  // passed as --seed; none: the scenario's own
+  std::uint64_t row_seed = 0;         // the seed in sweep.csv
+  int uavs = 0;                       // swarm.count as loaded
+  std::optional<double> optimum_m;    // from worlds.csv
+};
+
+// Every run of the sweep in sweep.csv's order; loads each scenario once to check it.
+// Bad input throws std::invalid_argument or scenario::ScenarioError.
+std::vector<SweepRun> PlanSweep(const SweepOptions& options);
+
+// Flies one run in a child process into OUT/runs/<scenario>-s<seed>/ and reads its row
+// back (the folder is removed after unless --keep says otherwise). Never throws: a
+// folder that cannot be made or read is a failed row.
+SweepRow FlySweepRun(const SweepOptions& options, const SweepRun& run);
+
+// Makes OUT/runs/; throws OutputError naming the folder.
+void PrepareSweepOutput(const SweepOptions& options);
+
+// Writes OUT/sweep.csv and OUT/summary.json (OutputError when it cannot) and removes an
+// empty OUT/runs/ unless every folder is kept; returns the exit status: 0 when every row
+// succeeded, 1 otherwise, 130 when `interrupted`.
+int FinishSweep(const SweepOptions& options, const std::vector<SweepRow>& rows, bool interrupted);
+
 // Runs the sweep; returns the exit status: 0 every run succeeded, 1 some did
 // not, 130 interrupted. Bad input (no scenarios, an invalid scenario) throws
 // std::invalid_argument or scenario::ScenarioError before anything is flown.
