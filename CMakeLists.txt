@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TRIFLOCK_BUILD_TESTS "Build the test suite" ON)
 option(TRIFLOCK_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(TRIFLOCK_PYTHON "Build the Python module (docs/python.md; skipped when pybind11 is not found)" ON)
+option(TRIFLOCK_MPI "Build sweeps over MPI ranks (docs/cluster.md; skipped when MPI is not found)" ON)
 
 option(TRIFLOCK_FUZZ "Build the libFuzzer target fuzz/scenario_fuzz (needs clang; instruments every library)" OFF)
 if(TRIFLOCK_FUZZ)
@@ -95,6 +96,24 @@ file(GLOB TRIFLOCK_APP_SOURCES CONFIGURE_DEPENDS apps/triflock/*.cpp)
 add_executable(triflock ${TRIFLOCK_APP_SOURCES})
 target_link_libraries(triflock PRIVATE triflock_io triflock_scenario triflock_sim triflock_trace CLI11::CLI11)
 target_compile_options(triflock PRIVATE ${TRIFLOCK_WARNINGS})
+
+# --- sweeps over MPI ranks (docs/cluster.md): Debian's libopenmpi-dev; without it the
+# command line is the same and `sweep` is always local
+if(TRIFLOCK_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    add_library(triflock_mpi STATIC src/mpi/sweep.cpp)
+    target_link_libraries(triflock_mpi PUBLIC triflock_io PRIVATE triflock_scenario fmt::fmt MPI::MPI_CXX)
+    target_compile_options(triflock_mpi PRIVATE ${TRIFLOCK_WARNINGS})
+    target_link_libraries(triflock PRIVATE triflock_mpi)
+    target_compile_definitions(triflock PRIVATE TRIFLOCK_HAVE_MPI)
+    find_program(TRIFLOCK_MPIEXEC NAMES mpirun mpiexec HINTS ${MPIEXEC_EXECUTABLE})
+    message(STATUS "triflock MPI sweeps: built (${MPI_CXX_LIBRARIES})")
+  else()
+    message(STATUS "triflock MPI sweeps: skipped (MPI not found: apt-get install libopenmpi-dev openmpi-bin, "
+                   "as tools/quickstart.sh does)")
+  endif()
+endif()
 
 if(TRIFLOCK_PYTHON)
   add_subdirectory(python)

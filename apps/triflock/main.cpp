@@ -27,6 +27,9 @@
 #include "triflock/io/plot.hpp"
 #include "triflock/io/run_output.hpp"
 #include "triflock/io/sweep.hpp"
+#ifdef TRIFLOCK_HAVE_MPI
+#include "triflock/mpi/sweep.hpp"
+#endif
 #include "triflock/scenario/scenario.hpp"
 #include "triflock/scenario/worlds.hpp"
 #include "triflock/sim/simulation.hpp"
@@ -310,6 +313,10 @@ int main(int argc, char** argv) {
       sweep.out = sweep_dir;
       sweep.binary = fs::read_symlink("/proc/self/exe");
       sweep.progress = isatty(STDERR_FILENO) != 0;
+#ifdef TRIFLOCK_HAVE_MPI
+      // only a sweep under mpirun initialises MPI (docs/cluster.md)
+      if (triflock::mpi::LaunchedAsRanks()) return triflock::mpi::RunSweep(sweep);
+#endif
       return triflock::io::RunSweep(sweep);
     }
     if (*bench_cmd) return triflock::io::RunBench(bench, std::cout);
