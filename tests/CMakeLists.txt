@@ -44,3 +44,11 @@ if(TARGET _triflock)
                          ENVIRONMENT "PYTHONPATH=${TRIFLOCK_PYTHON_PATH};PYTHONDONTWRITEBYTECODE=1")
   endif()
 endif()
+
+# sweeps over MPI ranks (docs/cluster.md), when they are built: `mpirun -np 3` against a local
+# `-j 2` sweep of the same 60 runs
+if(TARGET triflock_mpi AND TRIFLOCK_MPIEXEC)
+  add_test(NAME mpi_sweep COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/sweep_test.sh ${TRIFLOCK_MPIEXEC}
+           $<TARGET_FILE:triflock>)
+  set_tests_properties(mpi_sweep PROPERTIES TIMEOUT 600)
+endif()
