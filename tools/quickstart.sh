@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake ninja-build g++ pkg-config libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libhdf5-dev
-          libopenmpi-dev openmpi-bin libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox chromium valgrind
+          libopenmpi-dev openmpi-bin procps libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox chromium valgrind
           python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib python3-pandas)
 tools/install-packages.sh "${PACKAGES[@]}" npm
 

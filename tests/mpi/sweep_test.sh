@@ -53,7 +53,7 @@ grep -q "$dir/file/out" "$dir/out.err" || fail "the error does not name the outp
 # with exit -2, every other row is the local sweep's, and the sweep ends
 "$triflock" worlds --count 6 --seed 5 --uavs 100 -o "$dir/w100" >/dev/null
 "$triflock" sweep "$dir/w100" -j 2 --keep none -o "$dir/w100-local" || true
-TRIFLOCK_MPI_LOST_AFTER=3 timeout 240 "$mpirun" --enable-recovery --oversubscribe --allow-run-as-root \
+TRIFLOCK_MPI_LOST_AFTER=5 timeout 240 "$mpirun" --enable-recovery --oversubscribe --allow-run-as-root \
   -x TRIFLOCK_MPI_LOST_AFTER -np 3 "$triflock" sweep "$dir/w100" --keep none -o "$dir/lost" >"$dir/lost.log" 2>&1 &
 launched=$!
 victim=
