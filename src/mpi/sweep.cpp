@@ -30,7 +30,6 @@
 #include <nlohmann/json.hpp>
 
 #include "triflock/io/output_error.hpp"
-#include "triflock/scenario/scenario.hpp"
 
 namespace triflock::mpi {
 
@@ -185,7 +184,6 @@ class Flights {
 
   void Start(std::size_t k) {
     Slot& slot = slots_.emplace_back();
-    slot.index = k;
     slot.thread = std::thread([this, k, done = &slot.done] {
       io::SweepRow row = io::FlySweepRun(options_, plan_[k]);
       std::lock_guard lock(mutex_);
@@ -210,7 +208,6 @@ class Flights {
 
  private:
   struct Slot {
-    std::size_t index = 0;
     std::atomic<bool> done{false};
     std::thread thread;
   };
