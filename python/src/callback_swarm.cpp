@@ -88,13 +88,10 @@ void CallbackSwarm::GoalsOf(const sim::World& world, double* out) {
   }
 }
 
-void CallbackSwarm::Step(const sim::World& world, std::int32_t begin, std::int32_t end,
-                         const core::ControllerInput* inputs, core::ControllerOutput* outputs) {
-  // (WholeSwarm: begin 0, end count, on the thread that called Simulation::Step, which holds the GIL)
-  record_->Write(begin, end, inputs);
+void CallbackSwarm::Hover(const sim::World& world, std::int32_t begin, std::int32_t end,
+                          const core::ControllerInput* inputs, core::ControllerOutput* outputs) const {
   const std::int32_t* leader = leader_.data();
   for (std::int32_t i = begin; i < end; ++i) {
-    // hover unless fn says otherwise
     core::ControllerOutput& o = outputs[i - begin];
     o = core::ControllerOutput{};
     o.target = inputs[i - begin].position;
@@ -102,6 +99,13 @@ void CallbackSwarm::Step(const sim::World& world, std::int32_t begin, std::int32
     o.mode = core::Mode::kWait;
     o.leader = leader[i];
   }
+}
+
+void CallbackSwarm::Step(const sim::World& world, std::int32_t begin, std::int32_t end,
+                         const core::ControllerInput* inputs, core::ControllerOutput* outputs) {
+  // (WholeSwarm: begin 0, end count, on the thread that called Simulation::Step, which holds the GIL)
+  record_->Write(begin, end, inputs);
+  Hover(world, begin, end, inputs, outputs);  // unless fn says otherwise
   try {
     // obs, in place (the arrays are read-only to Python, not to us)
     auto* position = static_cast<double*>(position_.request().ptr);
@@ -134,14 +138,7 @@ void CallbackSwarm::Step(const sim::World& world, std::int32_t begin, std::int32
   } catch (...) {
     // the UAVs hover this step; the error is raised once the step is over
     error_ = std::current_exception();
-    for (std::int32_t i = begin; i < end; ++i) {
-      core::ControllerOutput& o = outputs[i - begin];
-      o = core::ControllerOutput{};
-      o.target = inputs[i - begin].position;
-      o.speed_mps = static_cast<core::Real>(world.def.uav.speed);
-      o.mode = core::Mode::kWait;
-      o.leader = leader[i];
-    }
+    Hover(world, begin, end, inputs, outputs);
   }
 }
 

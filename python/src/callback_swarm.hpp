@@ -53,6 +53,9 @@ class CallbackSwarm final : public sim::SwarmController {
   static void GoalsOf(const sim::World& world, double* out);
 
  private:
+  // every UAV of begin .. end - 1 hovers where it is, in `wait`
+  void Hover(const sim::World& world, std::int32_t begin, std::int32_t end, const core::ControllerInput* inputs,
+             core::ControllerOutput* outputs) const;
   void Take(const sim::World& world, const pybind11::handle& result, const core::ControllerInput* inputs,
             core::ControllerOutput* outputs);
 

@@ -203,8 +203,8 @@ void ForgetMarks(PlanMap& m) {  // and the suspicions
   std::uint16_t* const words = m.words;  // (a store may alias the header: locals)
   const std::uint32_t nibble_words = m.visited_at;
   for (std::uint32_t w = 0; w < nibble_words; ++w) words[w] = static_cast<std::uint16_t>(words[w] & 0x3333u);
-  const std::uint32_t presumed_words = m.visited_at + (m.presumed_at - m.visited_at) * 2u;
-  for (std::uint32_t w = m.presumed_at; w < presumed_words; ++w) words[w] = 0;
+  const std::uint32_t presumed_end = m.ring_at;  // the presumed bits end where the ring starts
+  for (std::uint32_t w = m.presumed_at; w < presumed_end; ++w) words[w] = 0;
 }
 
 void Mark(PlanMap& m, std::uint32_t k) {
