@@ -66,12 +66,8 @@ nlohmann::ordered_json EventJson(const sim::Event& e, double dt) {
   return j;
 }
 
-// the swarm metrics' values in the order of metrics.json's `swarm` and of
-// timeseries.csv's last columns (docs/metrics.md)
-constexpr std::size_t kSwarmValues = 12;
-constexpr const char* kSwarmNames[kSwarmValues] = {"safety",   "order",    "union",    "connectivity",
-                                                   "obstacle_safety", "phi_vel", "phi_corr", "phi_coll",
-                                                   "phi_wall", "phi_disc", "phi_cluster", "fitness"};
+// the swarm metrics' values in the order of kSwarmMetricNames (docs/metrics.md)
+constexpr std::size_t kSwarmValues = kSwarmMetricNames.size();
 std::array<double, kSwarmValues> SwarmValues(const sim::SwarmFigures& f) {
   return {f.safety,  f.order,    f.union_share, f.connectivity, f.obstacle_safety, f.phi_vel,
           f.phi_corr, f.phi_coll, f.phi_wall,   f.phi_disc,     f.phi_cluster,     f.fitness};
@@ -179,7 +175,7 @@ nlohmann::ordered_json MetricsJson(const sim::Metrics& m, double wall_time_s, bo
   if (m.swarm) {
     nlohmann::ordered_json swarm;
     const auto values = SwarmValues(*m.swarm);
-    for (std::size_t k = 0; k < kSwarmValues; ++k) swarm[kSwarmNames[k]] = values[k];
+    for (std::size_t k = 0; k < kSwarmValues; ++k) swarm[std::string(kSwarmMetricNames[k])] = values[k];
     j["swarm"] = std::move(swarm);
   }
   j["wall_time_s"] = wall_time_s;
@@ -198,7 +194,7 @@ RunRecorder::RunRecorder(fs::path dir, std::string resolved_yaml, const sim::Out
   }
   if (output_.events) events_.emplace(dir_ / "events.jsonl");
   std::string header = "t,min_separation_m,formation_error_rms_m,formation_error_max_m,messages_sent";
-  for (const char* name : kSwarmNames) {
+  for (const std::string_view name : kSwarmMetricNames) {
     header += ',';
     header += name;
   }

@@ -23,6 +23,7 @@
 
 #include <fmt/format.h>
 
+#include "sweep_fields.hpp"
 #include "triflock/io/output_error.hpp"
 #include "triflock/io/run_output.hpp"
 #include "triflock/io/trajectory_file.hpp"
@@ -37,6 +38,8 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+using namespace sweep_fields;
+
 std::atomic<int> g_sweep_signal{0};
 extern "C" void OnSweepSignal(int sig) { g_sweep_signal.store(sig); }
 
@@ -47,31 +50,6 @@ std::uint64_t ParseU64(std::string_view s, std::string_view what) {
     throw std::invalid_argument(fmt::format("{}: '{}' is not a non-negative integer", what, s));
   }
   return v;
-}
-
-std::string Opt(const std::optional<double>& v, const char* format = "{}") {
-  return v ? fmt::format(fmt::runtime(format), *v) : std::string();
-}
-// times to the microsecond (a step count times dt prints with float noise otherwise)
-std::optional<double> Micro(const std::optional<double>& v) {
-  return v ? std::optional<double>(std::round(*v * 1e6) / 1e6) : std::nullopt;
-}
-template <typename T>
-std::string OptInt(const std::optional<T>& v) {
-  return v ? fmt::format("{}", *v) : std::string();
-}
-
-// nearest-rank percentile of sorted values
-double Percentile(const std::vector<double>& sorted, double p) {
-  const auto n = sorted.size();
-  auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
-  rank = std::clamp<std::size_t>(rank, 1, n);
-  return sorted[rank - 1];
-}
-
-double Median(const std::vector<double>& sorted) {
-  const auto n = sorted.size();
-  return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
 }
 
 nlohmann::ordered_json Totals(const std::vector<const SweepRow*>& rows) {
@@ -166,6 +144,7 @@ class Progress {
 SweepRow PlannedRow(const SweepRun& job) {
   SweepRow row;
   row.scenario = job.scenario;
+  row.algorithm = job.algorithm;
   row.seed = job.row_seed;
   row.uavs_declared = job.uavs;
   row.optimum_m = job.optimum_m;
@@ -175,7 +154,7 @@ SweepRow PlannedRow(const SweepRun& job) {
 // Flies one job in a child process; fills the row from its run folder.
 SweepRow Fly(const SweepOptions& options, const SweepRun& job) {
   SweepRow row = PlannedRow(job);
-  const fs::path dir = options.out / "runs" / fmt::format("{}-s{}", job.scenario, job.row_seed);
+  const fs::path dir = options.out / "runs" / RunFolder(job);
   std::error_code ec;
   fs::remove_all(dir, ec);
   fs::create_directories(dir);
@@ -189,6 +168,10 @@ SweepRow Fly(const SweepOptions& options, const SweepRun& job) {
   for (const std::string& s : options.sets) {
     args.push_back("--set");
     args.push_back(s);
+  }
+  if (!job.algorithm.empty()) {
+    args.push_back("--set");
+    args.push_back("swarm.algorithm=" + job.algorithm);
   }
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -229,6 +212,11 @@ SweepRow Fly(const SweepOptions& options, const SweepRun& job) {
       row.time_to_goal_s = number(m.at("time_to_goal_s"));
       row.completion_time_s = number(m.at("completion_time_s"));
       row.success = row.exit == 0 && m.at("success").get<bool>();
+      if (const auto swarm = m.find("swarm"); swarm != m.end()) {
+        for (std::size_t k = 0; k < kSwarmMetricNames.size(); ++k) {
+          if (const auto v = swarm->find(std::string(kSwarmMetricNames[k])); v != swarm->end()) row.swarm[k] = number(*v);
+        }
+      }
       if (row.time_to_goal_s) {
         // the run's trajectory, csv or HDF5 (none: no path length)
         const bool csv = fs::exists(dir / kTrajectoryCsv, ec);
@@ -244,6 +232,11 @@ SweepRow Fly(const SweepOptions& options, const SweepRun& job) {
 }
 
 }  // namespace
+
+fs::path RunFolder(const SweepRun& run) {
+  const fs::path name = fmt::format("{}-s{}", run.scenario, run.row_seed);
+  return run.algorithm.empty() ? name : fs::path(run.algorithm) / name;
+}
 
 std::optional<double> SweepRow::PathRatio() const {
   if (!leader_path_m || !optimum_m || !(*optimum_m > 0)) return std::nullopt;
@@ -378,8 +371,8 @@ nlohmann::ordered_json SweepSummary(const std::vector<SweepRow>& rows) {
 }
 
 std::vector<SweepRun> PlanSweep(const SweepOptions& options) {
-  if (options.paths.empty()) throw std::invalid_argument("sweep: no scenarios given");
-  if (options.out.empty()) throw std::invalid_argument("sweep: no output folder (-o)");
+  if (options.paths.empty()) throw std::invalid_argument(options.command + ": no scenarios given");
+  if (options.out.empty()) throw std::invalid_argument(options.command + ": no output folder (-o)");
   // the scenarios, in order; each loaded once to check it before anything flies
   std::vector<SweepRun> jobs;
   std::set<std::string> names;
@@ -392,7 +385,7 @@ std::vector<SweepRun> PlanSweep(const SweepOptions& options) {
     const auto def = scenario::LoadScenarioFile(file, load);
     const std::string stem = file.stem().string();
     if (!names.insert(stem).second) {
-      throw std::invalid_argument(fmt::format("sweep: two scenarios named {} (run folders would clash)", stem));
+      throw std::invalid_argument(fmt::format("{}: two scenarios named {} (run folders would clash)", options.command, stem));
     }
     SweepRun base;
     base.file = file;
@@ -421,12 +414,12 @@ std::vector<SweepRun> PlanSweep(const SweepOptions& options) {
         if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
       }
       std::sort(files.begin(), files.end());
-      if (files.empty()) throw std::invalid_argument(fmt::format("sweep: {}: no *.yaml files", p));
+      if (files.empty()) throw std::invalid_argument(fmt::format("{}: {}: no *.yaml files", options.command, p));
       for (const fs::path& f : files) add(f);
     } else if (fs::exists(path)) {
       add(path);
     } else {
-      throw std::invalid_argument(fmt::format("sweep: {}: no such file or folder", p));
+      throw std::invalid_argument(fmt::format("{}: {}: no such file or folder", options.command, p));
     }
   }
   return jobs;
@@ -459,26 +452,30 @@ int FinishSweep(const SweepOptions& options, const std::vector<SweepRow>& rows, 
   return all_ok ? 0 : 1;
 }
 
-int RunSweep(const SweepOptions& options) {
-  const std::vector<SweepRun> jobs = PlanSweep(options);
-  PrepareSweepOutput(options);
+std::vector<SweepRow> FlySweepRuns(const SweepOptions& options, const std::vector<SweepRun>& runs,
+                                   bool& interrupted) {
+  std::vector<SweepRow> done;
+  if (runs.empty()) {
+    interrupted = false;
+    return done;
+  }
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const auto workers = static_cast<std::size_t>(std::clamp<int>(options.jobs > 0 ? options.jobs : static_cast<int>(cores),
-                                                                 1, static_cast<int>(jobs.size())));
+                                                                 1, static_cast<int>(runs.size())));
   g_sweep_signal.store(0);
   auto old_int = std::signal(SIGINT, OnSweepSignal);
   auto old_term = std::signal(SIGTERM, OnSweepSignal);
-  std::vector<std::optional<SweepRow>> rows(jobs.size());
+  std::vector<std::optional<SweepRow>> rows(runs.size());
   std::atomic<std::size_t> next{0};
-  Progress progress(options.progress, jobs.size());
+  Progress progress(options.progress, runs.size());
   std::vector<std::thread> pool;
   for (std::size_t w = 0; w < workers; ++w) {
     pool.emplace_back([&] {
       for (;;) {
         if (g_sweep_signal.load() != 0) return;
         const std::size_t k = next.fetch_add(1);
-        if (k >= jobs.size()) return;
-        rows[k] = FlySweepRun(options, jobs[k]);
+        if (k >= runs.size()) return;
+        rows[k] = FlySweepRun(options, runs[k]);
         progress.Done(!rows[k]->success);
       }
     });
@@ -488,11 +485,19 @@ int RunSweep(const SweepOptions& options) {
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
 
-  std::vector<SweepRow> done;
   for (auto& r : rows) {
     if (r) done.push_back(std::move(*r));
   }
-  return FinishSweep(options, done, g_sweep_signal.load() != 0);
+  interrupted = g_sweep_signal.load() != 0;
+  return done;
+}
+
+int RunSweep(const SweepOptions& options) {
+  const std::vector<SweepRun> jobs = PlanSweep(options);
+  PrepareSweepOutput(options);
+  bool interrupted = false;
+  const std::vector<SweepRow> done = FlySweepRuns(options, jobs, interrupted);
+  return FinishSweep(options, done, interrupted);
 }
 
 }  // namespace triflock::io

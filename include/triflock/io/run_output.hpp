@@ -35,6 +35,12 @@ inline constexpr std::array<std::string_view, 7> kRunFiles = {
     "trajectory.csv", "trajectory.h5", "events.jsonl", "timeseries.csv", "scenario.resolved.yaml", "report.html",
     "metrics.json"};
 
+// The swarm metrics' names in the order of metrics.json's `swarm` and of timeseries.csv's
+// last columns (docs/metrics.md).
+inline constexpr std::array<std::string_view, 12> kSwarmMetricNames = {
+    "safety",   "order",    "union",    "connectivity", "obstacle_safety", "phi_vel",
+    "phi_corr", "phi_coll", "phi_wall", "phi_disc",     "phi_cluster",     "fitness"};
+
 class Hdf5TrajectoryWriter;  // trajectory_file.hpp
 
 // Creates the run folder `dir` if need be and removes the files of an earlier

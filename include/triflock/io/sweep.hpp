@@ -6,6 +6,7 @@
 // then seeds ascending), DIR/summary.json the totals.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -30,11 +31,13 @@ struct SweepOptions {
   std::filesystem::path out;
   std::filesystem::path binary;  // the triflock executable that flies each run
   bool progress = false;         // a progress bar on stderr
+  std::string command = "sweep";  // the command named in error messages
 };
 
-// One run's row of sweep.csv.
+// One run's row of sweep.csv (and of compare.csv, which adds the algorithm and the swarm metrics).
 struct SweepRow {
   std::string scenario;
+  std::string algorithm;  // the --set swarm.algorithm of the run; empty: the scenario's own
   std::uint64_t seed = 0;
   int uavs_declared = 0;  // swarm.count as loaded (for grouping when a run wrote no metrics)
   int exit = -1;          // the child's exit status; 128 + signal when killed
@@ -42,6 +45,7 @@ struct SweepRow {
   std::optional<int> uav_count, goals_reached;
   std::optional<std::int64_t> uav_obstacle, uav_uav, messages_sent;
   std::optional<double> time_to_goal_s, completion_time_s, leader_path_m, optimum_m;
+  std::array<std::optional<double>, 12> swarm;  // metrics.json `swarm`, in kSwarmMetricNames' order
   double wall_time_s = 0;
   std::optional<double> PathRatio() const;
 };
@@ -73,19 +77,28 @@ struct SweepRun {
   std::uint64_t row_seed = 0;         // the seed in sweep.csv
   int uavs = 0;                       // swarm.count as loaded
   std::optional<double> optimum_m;    // from worlds.csv
+  std::string algorithm;              // passed as --set swarm.algorithm=<name> after the sweep's sets; empty: none
 };
+
+// The run's folder under OUT/runs/: <scenario>-s<seed>, under <algorithm>/ when the run names one.
+std::filesystem::path RunFolder(const SweepRun& run);
 
 // Every run of the sweep in sweep.csv's order; loads each scenario once to check it.
 // Bad input throws std::invalid_argument or scenario::ScenarioError.
 std::vector<SweepRun> PlanSweep(const SweepOptions& options);
 
-// Flies one run in a child process into OUT/runs/<scenario>-s<seed>/ and reads its row
+// Flies one run in a child process into OUT/runs/RunFolder(run) and reads its row
 // back (the folder is removed after unless --keep says otherwise). Never throws: a
 // folder that cannot be made or read is a failed row.
 SweepRow FlySweepRun(const SweepOptions& options, const SweepRun& run);
 
 // Makes OUT/runs/; throws OutputError naming the folder.
 void PrepareSweepOutput(const SweepOptions& options);
+
+// Flies every run, J at once (SweepOptions::jobs), with the progress bar when asked; a
+// SIGINT or SIGTERM stops handing out runs and sets `interrupted`. Returns the rows of the
+// runs that flew, in the order of `runs`.
+std::vector<SweepRow> FlySweepRuns(const SweepOptions& options, const std::vector<SweepRun>& runs, bool& interrupted);
 
 // Writes OUT/sweep.csv and OUT/summary.json (OutputError when it cannot) and removes an
 // empty OUT/runs/ unless every folder is kept; returns the exit status: 0 when every row
