@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -126,6 +127,28 @@ class Parser {
   template <class... Tags>
   void Read(const Path& path, const YAML::Node& node, std::optional<std::uint64_t>& out, const Tags&...) {
     out = UnsignedScalar(doc_, path, node);
+  }
+
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, std::optional<double>& out, const Tags&... tags) {
+    double value = 0;
+    Read(path, node, value, tags...);
+    out = value;
+  }
+
+  template <class... Tags>
+  void Read(const Path& path, const YAML::Node& node, sim::SwarmAlgorithm& out, const Tags&...) {
+    const std::string text = StringScalar(doc_, path, node);
+    std::string names;
+    for (int k = 0; k < sim::kSwarmAlgorithmCount; ++k) {
+      if (text == sim::kSwarmAlgorithmNames[k]) {
+        out = static_cast<sim::SwarmAlgorithm>(k);
+        return;
+      }
+      names += fmt::format("{}{}", k == 0 ? "" : (k + 1 == sim::kSwarmAlgorithmCount ? " or " : ", "),
+                           sim::kSwarmAlgorithmNames[k]);
+    }
+    doc_.FailNode(path, node, fmt::format("unknown algorithm (expected {}), got {}", names, Kind(node)));
   }
 
   template <class... Tags>

@@ -1,8 +1,11 @@
 // The resolved scenario (scenario.resolved.yaml).
 #include <fmt/format.h>
 
+#include <optional>
+
 #include "triflock/scenario/fields.hpp"
 #include "triflock/scenario/scenario.hpp"
+#include "triflock/sim/baselines.hpp"
 #include "triflock/sim/world.hpp"
 
 namespace triflock::scenario {
@@ -12,6 +15,11 @@ namespace {
 using Vec3 = core::Vec3d;  // the world in double; the core in float (core::Vec3d)
 using fields::Fields;
 using fields::kHas;
+
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
 
 template <class T>
 struct IsVector : std::false_type {};
@@ -29,6 +37,9 @@ class Writer {
     if constexpr (kHas<fields::SingleWaypoint, Tags...>) {
       return;  // input only; the list it fills is written under its own key
     } else {
+      if constexpr (IsOptional<T>::value) {
+        if (!value) return;  // an algorithm parameter left to its scaled default (docs/baselines.md)
+      }
       if constexpr (IsVector<T>::value && kHas<fields::OmitIfEmpty, Tags...>) {
         if (value.empty()) return;
       }
@@ -75,6 +86,8 @@ class Writer {
  private:
   void Inline(double v) { out_ += fmt::format("{}", v); }
   void Inline(bool v) { out_ += v ? "true" : "false"; }
+  void Inline(const std::optional<double>& v) { Inline(*v); }
+  void Inline(sim::SwarmAlgorithm algorithm) { out_ += sim::SwarmAlgorithmName(algorithm); }
   void Inline(std::int32_t v) { out_ += fmt::format("{}", v); }
   void Inline(std::uint64_t v) { out_ += fmt::format("{}", v); }
   void Inline(const fields::FormatVersion&) { out_ += kFormatVersion; }
@@ -134,10 +147,17 @@ class Writer {
 std::string ResolvedYaml(const sim::WorldDef& world) {
   std::string out = "# resolved scenario: every value used\n";
   Writer writer(out);
-  if (world.swarm.formation.empty() && world.swarm.count > 1) {
-    sim::WorldDef copy = world;  // the lattice written out as its explicit list
-    const auto links = sim::FormationLinks(copy.swarm);
-    copy.swarm.formation.assign(links.begin() + 1, links.end());
+  const bool lattice = world.swarm.formation.empty() && world.swarm.count > 1;
+  const bool baseline = world.swarm.algorithm != sim::SwarmAlgorithm::kEpbha;
+  if (lattice || baseline) {
+    sim::WorldDef copy = world;
+    if (lattice) {
+      // the lattice written out as its explicit list
+      const auto links = sim::FormationLinks(copy.swarm);
+      copy.swarm.formation.assign(links.begin() + 1, links.end());
+    }
+    // every parameter of the baseline flown, its scaled default where the scenario gave none
+    if (baseline) copy.algorithms = sim::ResolvedAlgorithms(world);
     fields::Fields(writer, copy);
   } else {
     // the writer only reads; the field lists take mutable references for the parser's sake

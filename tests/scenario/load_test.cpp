@@ -307,6 +307,76 @@ TEST(ScenarioOutput, ErrorsNameTheKey) {
             "--set:1:19: output.trajectory: expected csv, hdf5 or none, got 'h5'");
 }
 
+TEST(ScenarioAlgorithms, DefaultsAndTheKeysAreRead) {
+  const sim::WorldDef defaults = LoadScenarioText(kMinimal, "t.yaml");
+  EXPECT_EQ(defaults.swarm.algorithm, sim::SwarmAlgorithm::kEpbha);
+  EXPECT_EQ(defaults.uav.accel, 2.0);
+  EXPECT_TRUE(defaults.algorithms == sim::AlgorithmsDef{});
+  const sim::WorldDef world = LoadScenarioText(
+      "format: triflock/1\n"
+      "arena: {min: [-5, -5, 0], max: [15, 5, 3]}\n"
+      "uav: {accel: 3.5}\n"
+      "swarm: {count: 5, algorithm: vasarhelyi}\n"
+      "mission: {goal: [12, 0, 1.2]}\n"
+      "algorithms: { vasarhelyi: { r0_rep: 1.0, p_rep: 0.4, v_frict: 0.1, c_frict: 0.05 },\n"
+      "              olfati-saber: { d: 1.5 }, reynolds: { w_goal: 0 } }\n",
+      "t.yaml");
+  EXPECT_EQ(world.swarm.algorithm, sim::SwarmAlgorithm::kVasarhelyi);
+  EXPECT_EQ(world.uav.accel, 3.5);
+  EXPECT_EQ(world.algorithms.vasarhelyi.r0_rep, 1.0);
+  EXPECT_EQ(world.algorithms.vasarhelyi.p_rep, 0.4);
+  EXPECT_EQ(world.algorithms.vasarhelyi.v_frict, 0.1);
+  EXPECT_EQ(world.algorithms.vasarhelyi.c_frict, 0.05);
+  EXPECT_FALSE(world.algorithms.vasarhelyi.v_flock.has_value());  // its scaled default
+  EXPECT_EQ(world.algorithms.olfati_saber.d, 1.5);
+  EXPECT_EQ(world.algorithms.reynolds.w_goal, 0.0);
+  const char* names[] = {"epbha", "reynolds", "olfati-saber", "vasarhelyi"};
+  for (int k = 0; k < 4; ++k) {
+    LoadOptions options;
+    options.overrides = {std::string("swarm.algorithm=") + names[k], "algorithms.reynolds.r_sep=0.8", "uav.accel=1"};
+    const sim::WorldDef set = LoadScenarioText(kMinimal, "t.yaml", options);
+    EXPECT_EQ(set.swarm.algorithm, static_cast<sim::SwarmAlgorithm>(k));
+    EXPECT_STREQ(sim::SwarmAlgorithmName(set.swarm.algorithm), names[k]);
+    EXPECT_EQ(set.algorithms.reynolds.r_sep, 0.8);
+    EXPECT_EQ(set.uav.accel, 1.0);
+  }
+}
+
+TEST(ScenarioAlgorithms, ErrorsNameTheKey) {
+  struct Case {
+    const char* text;
+    const char* what;
+  };
+  const Case cases[] = {
+      {"swarm: {count: 5, algorithm: boids}",
+       "t.yaml:5:30: swarm.algorithm: unknown algorithm (expected epbha, reynolds, olfati-saber or vasarhelyi), got 'boids'"},
+      {"algorithms: {boids: {w_sep: 1}}", "t.yaml:6:14: algorithms.boids: unknown key (expected one of: reynolds, olfati-saber, vasarhelyi)"},
+      {"algorithms: {vasarhelyi: {p_repp: 1}}", "t.yaml:6:27: algorithms.vasarhelyi.p_repp: unknown key (did you mean `p_rep`?)"},
+      {"algorithms: {olfati-saber: {h_alpha: 1}}",
+       "t.yaml:6:38: algorithms.olfati-saber.h_alpha: must be > 0 and < 1 (got 1)"},
+      {"algorithms: {reynolds: {r_sep: x}}", "t.yaml:6:32: algorithms.reynolds.r_sep: expected a number, got 'x'"},
+      {"uav: {accel: -1}", "t.yaml:5:14: uav.accel: must be > 0 (got -1)"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = std::string(c.text).rfind("algorithms", 0) == 0
+                                 ? std::string(kMinimal) + "uav: {}\n" + c.text + "\n"
+                                 : std::string(c.text).rfind("swarm", 0) == 0
+                                       ? std::string("format: triflock/1\narena: {min: [-5, -5, 0], max: [15, 5, 3]}\n"
+                                                     "mission: {goal: [12, 0, 1.2]}\nuav: {}\n") + c.text + "\n"
+                                       : std::string(kMinimal) + c.text + "\n";
+    const ScenarioError error = LoadError(text);
+    EXPECT_EQ(std::string(error.what()), c.what) << c.text;
+  }
+  LoadOptions options;
+  options.overrides = {"swarm.algorithm=boids"};
+  EXPECT_EQ(std::string(LoadError(kMinimal, options).what()),
+            "--set:1:17: swarm.algorithm: unknown algorithm (expected epbha, reynolds, olfati-saber or vasarhelyi), "
+            "got 'boids'");
+  options.overrides = {"algorithms.vasarhelyi.p_rep=-1"};
+  EXPECT_EQ(std::string(LoadError(kMinimal, options).what()),
+            "--set:1:29: algorithms.vasarhelyi.p_rep: must be >= 0 (got -1)");
+}
+
 TEST(ScenarioOverrides, SetReplacesValuesBeforeValidation) {
   LoadOptions options;
   options.overrides = {"swarm.count=15", "planner.weights=[1, 2, 3]", "sim.dt=0.01", "name=renamed",

@@ -9,6 +9,7 @@
 
 #include "triflock/scenario/fields.hpp"
 #include "triflock/scenario/scenario.hpp"
+#include "triflock/sim/baselines.hpp"
 
 namespace triflock::scenario {
 namespace {
@@ -25,6 +26,7 @@ void ExpectSameWorld(const sim::WorldDef& a, const sim::WorldDef& b) {
   EXPECT_EQ(a.uav.radius, b.uav.radius);
   EXPECT_EQ(a.uav.speed, b.uav.speed);
   EXPECT_EQ(a.uav.boost, b.uav.boost);
+  EXPECT_EQ(a.uav.accel, b.uav.accel);
   EXPECT_EQ(a.sensors.range, b.sensors.range);
   EXPECT_EQ(a.sensors.fov_deg, b.sensors.fov_deg);
   EXPECT_EQ(a.sensors.rate_hz, b.sensors.rate_hz);
@@ -46,6 +48,9 @@ void ExpectSameWorld(const sim::WorldDef& a, const sim::WorldDef& b) {
   }
   EXPECT_EQ(a.swarm.slot_tolerance, b.swarm.slot_tolerance);
   EXPECT_EQ(a.swarm.starts, b.swarm.starts);
+  EXPECT_EQ(a.swarm.algorithm, b.swarm.algorithm);
+  // (a baseline's parameters are written resolved: the same values flown)
+  EXPECT_TRUE(sim::ResolvedAlgorithms(a) == sim::ResolvedAlgorithms(b));
   EXPECT_EQ(a.output, b.output);
   EXPECT_EQ(a.mission.waypoints, b.mission.waypoints);
   ASSERT_EQ(a.mission.individual.size(), b.mission.individual.size());

@@ -63,6 +63,7 @@ template <class V> void Fields(V& v, sim::UavDef& u) {
   v("radius", u.radius, Positive{});
   v("speed", u.speed, Positive{});
   v("boost", u.boost, AtLeast{1});
+  v("accel", u.accel, Positive{});
 }
 
 template <class V> void Fields(V& v, sim::SensorDef& s) {
@@ -99,6 +100,60 @@ template <class V> void Fields(V& v, sim::SwarmDef& s) {
   v("formation", s.formation);  // `lattice` or a list for UAVs 1..count-1
   v("slot_tolerance", s.slot_tolerance, Positive{});
   v("starts", s.starts, OmitIfEmpty{}, NonEmpty{});
+  v("algorithm", s.algorithm);  // epbha | reynolds | olfati-saber | vasarhelyi
+}
+
+// algorithms.<name> (docs/baselines.md): an unset parameter takes its scaled default
+template <class V> void Fields(V& v, sim::ReynoldsDef& r) {
+  v("r_sep", r.r_sep, Positive{});
+  v("r_neighbour", r.r_neighbour, Positive{});
+  v("w_sep", r.w_sep, NonNegative{});
+  v("w_align", r.w_align, NonNegative{});
+  v("w_cohesion", r.w_cohesion, NonNegative{});
+  v("w_goal", r.w_goal, NonNegative{});
+  v("v_max", r.v_max, Positive{});
+  v("f_max", r.f_max, Positive{});
+}
+
+template <class V> void Fields(V& v, sim::OlfatiSaberDef& o) {
+  v("d", o.d, Positive{});
+  v("r", o.r, Positive{});
+  v("d_beta", o.d_beta, Positive{});
+  v("r_beta", o.r_beta, Positive{});
+  v("epsilon", o.epsilon, Positive{});
+  v("h_alpha", o.h_alpha, Open{0, 1});
+  v("h_beta", o.h_beta, Open{0, 1});
+  v("a", o.a, Positive{});
+  v("b", o.b, Positive{});
+  v("c1_alpha", o.c1_alpha, NonNegative{});
+  v("c2_alpha", o.c2_alpha, NonNegative{});
+  v("c1_beta", o.c1_beta, NonNegative{});
+  v("c2_beta", o.c2_beta, NonNegative{});
+  v("c1_gamma", o.c1_gamma, NonNegative{});
+  v("c2_gamma", o.c2_gamma, NonNegative{});
+}
+
+template <class V> void Fields(V& v, sim::VasarhelyiDef& p) {
+  v("v_flock", p.v_flock, NonNegative{});
+  v("v_max", p.v_max, Positive{});
+  v("r0_rep", p.r0_rep, Positive{});
+  v("p_rep", p.p_rep, NonNegative{});
+  v("v_rep", p.v_rep, NonNegative{});
+  v("r0_frict", p.r0_frict, NonNegative{});
+  v("p_frict", p.p_frict, Positive{});
+  v("a_frict", p.a_frict, Positive{});
+  v("v_frict", p.v_frict, NonNegative{});
+  v("c_frict", p.c_frict, NonNegative{});
+  v("v_shill", p.v_shill, NonNegative{});
+  v("r0_shill", p.r0_shill, NonNegative{});
+  v("p_shill", p.p_shill, Positive{});
+  v("a_shill", p.a_shill, Positive{});
+}
+
+template <class V> void Fields(V& v, sim::AlgorithmsDef& a) {
+  v("reynolds", a.reynolds, OmitIfDefault{});
+  v("olfati-saber", a.olfati_saber, OmitIfDefault{});
+  v("vasarhelyi", a.vasarhelyi, OmitIfDefault{});
 }
 
 template <class V> void Fields(V& v, sim::IndividualGoal& g) {
@@ -180,6 +235,7 @@ template <class V> void Fields(V& v, sim::WorldDef& w) {
   v("mission", w.mission, Required{});
   v("obstacles", w.obstacles, OmitIfEmpty{});  // shapes in; boxes out
   v("output", w.output, OmitIfDefault{});       // what the run writes; never the flight
+  v("algorithms", w.algorithms, OmitIfDefault{});  // per-algorithm parameters (docs/baselines.md)
 }
 
 // Collects the keys of one field list.
