@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 
 #include "triflock/io/bench.hpp"
+#include "triflock/io/compare.hpp"
 #include "triflock/io/output_error.hpp"
 #include "triflock/io/plot.hpp"
 #include "triflock/io/run_output.hpp"
@@ -271,6 +272,19 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "failed", "all"}));
   sweep_cmd->add_option("-o,--out", sweep_dir, "output folder")->required();
 
+  // docs/compare.md
+  triflock::io::CompareOptions compare;
+  std::string compare_algorithms, compare_seeds, compare_dir;
+  auto* compare_cmd = app.add_subcommand(
+      "compare", "fly scenarios x algorithms x seeds; write compare.csv, compare.md and compare.html");
+  compare_cmd->add_option("paths", compare.paths, "scenario files or folders of *.yaml")->required();
+  compare_cmd->add_option("--algorithms", compare_algorithms, "algorithms a,b,...: epbha, reynolds, olfati-saber, vasarhelyi")
+      ->required();
+  compare_cmd->add_option("--seeds", compare_seeds, "seeds A..B (default: each scenario's own)");
+  compare_cmd->add_option("--set", compare.sets, "override a value in every run: key.path=value (repeatable)");
+  compare_cmd->add_option("-j,--jobs", compare.jobs, "runs at once (0 = all cores)")->check(CLI::NonNegativeNumber);
+  compare_cmd->add_option("-o,--out", compare_dir, "output folder")->required();
+
   std::string replay_path;
   auto* replay_cmd = app.add_subcommand("replay", "replay a trace from run --trace: exit 0 if every tick is the same");
   replay_cmd->add_option("trace", replay_path, "trace file")->required();
@@ -318,6 +332,16 @@ int main(int argc, char** argv) {
       if (triflock::mpi::LaunchedAsRanks()) return triflock::mpi::RunSweep(sweep);
 #endif
       return triflock::io::RunSweep(sweep);
+    }
+    if (*compare_cmd) {
+      compare.algorithms = triflock::io::ParseAlgorithms(compare_algorithms);
+      if (!compare_seeds.empty()) compare.seeds = triflock::io::ParseSeedRange(compare_seeds);
+      compare.out = compare_dir;
+      compare.binary = fs::read_symlink("/proc/self/exe");
+      compare.progress = isatty(STDERR_FILENO) != 0;
+      const int code = triflock::io::RunCompare(compare);
+      std::printf("%s: compare.csv, compare.md, compare.html\n", compare_dir.c_str());
+      return code;
     }
     if (*bench_cmd) return triflock::io::RunBench(bench, std::cout);
     if (*plot_cmd) {

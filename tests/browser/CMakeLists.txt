@@ -37,3 +37,14 @@ set_tests_properties(browser.report browser.report_large PROPERTIES
   TIMEOUT 300
   LABELS browser
   RESOURCE_LOCK chromium)
+
+# compare.html (docs/compare.md): `triflock compare` over two tiny worlds, the page in chromium
+add_test(NAME browser.compare
+  COMMAND "${TRIFLOCK_NODE}" "${_browser_dir}/compare.test.mjs"
+    --triflock "$<TARGET_FILE:triflock>"
+    --work "${CMAKE_CURRENT_BINARY_DIR}/compare")
+set_tests_properties(browser.compare PROPERTIES
+  SKIP_RETURN_CODE 77
+  TIMEOUT 300
+  LABELS browser
+  RESOURCE_LOCK chromium)
