@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -334,6 +335,10 @@ int main(int argc, char** argv) {
       return triflock::io::RunSweep(sweep);
     }
     if (*compare_cmd) {
+#ifdef TRIFLOCK_HAVE_MPI
+      // every rank would fly the whole comparison into the same folder (docs/compare.md)
+      if (triflock::mpi::LaunchedAsRanks()) throw std::invalid_argument("compare: not under mpirun (run it on one node)");
+#endif
       compare.algorithms = triflock::io::ParseAlgorithms(compare_algorithms);
       if (!compare_seeds.empty()) compare.seeds = triflock::io::ParseSeedRange(compare_seeds);
       compare.out = compare_dir;
