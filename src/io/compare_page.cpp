@@ -25,6 +25,7 @@ constexpr std::string_view kHead = R"html(<!doctype html>
   p.note { color: #555; margin: 4px 0 16px; max-width: 70em; }
   table { border-collapse: collapse; margin: 8px 0; }
   th, td { border: 1px solid #d5d9de; padding: 3px 8px; text-align: right; }
+  td { white-space: nowrap; }
   th { background: #eef1f4; }
   td:first-child, th:first-child { text-align: left; }
   tr.failed td { background: #fdecec; }
@@ -83,8 +84,10 @@ constexpr std::string_view kTail = R"html(
   const algorithms = data.algorithms;
   const colour = (a) => COLOURS[algorithms.indexOf(a) % COLOURS.length];
   const scenarios = new Set(data.runs.map((r) => r.scenario));
+  const count = (n, noun) => `${n} ${noun}${n === 1 ? '' : 's'}`;
   document.getElementById('what').textContent =
-    `${scenarios.size} scenarios × ${algorithms.length} algorithms (${algorithms.join(', ')}), ${data.runs.length} runs.`;
+    `${count(scenarios.size, 'scenario')} × ${count(algorithms.length, 'algorithm')} (${algorithms.join(', ')}), ` +
+    `${count(data.runs.length, 'run')}.`;
 
   // the summary table
   const summary = document.getElementById('summary');
@@ -129,9 +132,11 @@ constexpr std::string_view kTail = R"html(
     caption.append(el('span', {}, `(${metric.unit})`));
     figure.append(caption);
     const svg = el('svg:svg', { class: 'chart', 'data-metric': key, width: W, height: H, viewBox: `0 0 ${W} ${H}` });
-    for (const v of [lo, (lo + hi) / 2, hi]) {
+    // counts get whole-number ticks only
+    const ticks = [lo, (lo + hi) / 2, hi].filter((v) => DIGITS[key] !== 0 || Number.isInteger(v));
+    for (const v of ticks) {
       svg.append(el('svg:line', { class: 'grid', x1: L, x2: W - R, y1: y(v), y2: y(v) }));
-      svg.append(el('svg:text', { x: L - 6, y: y(v) + 4, 'text-anchor': 'end' }, fmt(v, Math.abs(hi - lo) < 10 ? 2 : 0)));
+      svg.append(el('svg:text', { x: L - 6, y: y(v) + 4, 'text-anchor': 'end' }, fmt(v, DIGITS[key] === 0 || Math.abs(hi - lo) >= 10 ? 0 : 2)));
     }
     svg.append(el('svg:line', { class: 'axis', x1: L, x2: L, y1: T, y2: H - B }));
     svg.append(el('svg:line', { class: 'axis', x1: L, x2: W - R, y1: H - B, y2: H - B }));
