@@ -1,6 +1,7 @@
 // `triflock compare` from the command line (docs/compare.md).
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -148,6 +149,15 @@ TEST(CompareCli, AnUnknownAlgorithmIsAUsageError) {
             2);
   EXPECT_NE(ReadFile(out.string() + "-4.stderr").find("compare: "), std::string::npos);
   EXPECT_FALSE(fs::exists(out / "compare.csv"));
+}
+
+TEST(CompareCli, AnOutputThatCannotBeMadeExitsThreeNamingIt) {
+  const fs::path dir = ScratchDir("compare-unwritable");
+  fs::create_directories(dir);
+  { std::ofstream(dir / "file") << "not a folder\n"; }
+  const fs::path out = dir / "file" / "out";
+  EXPECT_EQ(Triflock({"compare", TwoWorlds().string(), "--algorithms", "epbha", "-o", out.string()}, dir / "log"), 3);
+  EXPECT_NE(ReadFile(dir / "log.stderr").find(out.string()), std::string::npos) << ReadFile(dir / "log.stderr");
 }
 
 }  // namespace
