@@ -107,6 +107,11 @@ int Run(const RunArgs& args) {
   options.overrides = args.sets;
   options.seed = args.seed;
   const triflock::sim::WorldDef def = triflock::scenario::LoadScenarioFile(args.scenario, options);
+  if (!args.trace.empty() && def.swarm.algorithm != triflock::sim::SwarmAlgorithm::kEpbha) {
+    std::fprintf(stderr, "error: --trace records EPBHA's controller ticks; this scenario flies swarm.algorithm %s\n",
+                 triflock::sim::SwarmAlgorithmName(def.swarm.algorithm));
+    return kExitBadInput;
+  }
   const triflock::sim::World world = triflock::sim::BuildWorld(def);
   const fs::path dir = args.out_dir.empty() ? fs::path("runs") / def.name : fs::path(args.out_dir);
   triflock::io::PrepareRunFolder(dir);  // a folder reused from an earlier run must not keep its old results
@@ -121,7 +126,7 @@ int Run(const RunArgs& args) {
     trace_file = std::make_unique<TraceFileSink>(args.trace);
     trace = std::make_unique<triflock::sim::TraceRecorder>(trace_file.get());
   }
-  triflock::sim::Simulation sim(world, trace ? 1 : args.threads, triflock::sim::MakeEpbhaSwarm(trace.get()));
+  triflock::sim::Simulation sim(world, trace ? 1 : args.threads, triflock::sim::MakeSwarmController(world, trace.get()));
   triflock::io::RunRecorder recorder(dir, triflock::scenario::ResolvedYaml(def), def.output);
   Progress progress(!args.quiet && isatty(STDERR_FILENO));
   recorder.Record(sim);

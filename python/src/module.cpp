@@ -61,7 +61,7 @@ py::dict Run(const ScenarioSource& source, const fs::path& out_dir, int threads,
   const fs::path dir = out_dir.empty() ? fs::path("runs") / def.name : out_dir;
   io::PrepareRunFolder(dir);
   const auto start = Clock::now();
-  sim::Simulation sim(world, threads, sim::MakeEpbhaSwarm());
+  sim::Simulation sim(world, threads, sim::MakeSwarmController(world));
   io::RunRecorder recorder(dir, scenario::ResolvedYaml(def), def.output);
   bool interrupted = false;
   double wall = 0.0;

@@ -39,7 +39,7 @@ class PySimulation {
     if (threads < 0) throw py::value_error("threads must be >= 0 (0: every core)");
     std::unique_ptr<sim::SwarmController> swarm;
     if (controller.is_none()) {
-      swarm = std::make_unique<RecordingSwarm>(sim::MakeEpbhaSwarm(), &sensors_);
+      swarm = std::make_unique<RecordingSwarm>(sim::MakeSwarmController(world_), &sensors_);
     } else {
       if (!PyCallable_Check(controller.ptr())) throw py::type_error("controller must be a function: fn(obs) -> targets");
       auto callback = std::make_unique<CallbackSwarm>(std::move(controller), &sensors_);

@@ -75,7 +75,14 @@ Vec3 ReynoldsVelocity(const ReynoldsParams& p, const FlockAgent& self, std::span
     if (Norm(heading) > 0) a = a + p.w_align * steer(p.v_max * Unit(heading));
     a = a + p.w_cohesion * seek((1.0 / near) * centre);
   }
-  a = a + p.w_goal * seek(goal);
+  // the goal: Reynolds' (1999) arrival, seek slowing down within R of the goal, so that the
+  // flock gathers there instead of every boid seeking one point at full speed
+  const Vec3 to_goal = goal - self.position;
+  const double goal_distance = Norm(to_goal);
+  if (goal_distance > 0) {
+    const double slow = std::min(1.0, goal_distance / p.r_neighbour);
+    a = a + p.w_goal * steer((p.v_max * slow) * Unit(to_goal));
+  }
   return v + dt * a;
 }
 
@@ -176,12 +183,14 @@ Vec3 OlfatiSaberAcceleration(const OlfatiSaberParams& p, const FlockAgent& self,
 VasarhelyiParams ResolveVasarhelyi(const WorldDef& def) {
   const VasarhelyiDef& in = def.algorithms.vasarhelyi;
   // robotsim's values (cm -> m) with lengths scaled by s and speeds by k:
-  // r0_rep 25.67 m becomes the spacing, v_max 8 m/s the UAV's speed
+  // r0_rep 25.67 m becomes the spacing, v_flock 4 m/s the UAV's speed (the speed the
+  // scenario asks for, which the fitness scores: docs/metrics.md); robotsim's v_max is
+  // twice v_flock, but the UAV flies at most uav.speed, so v_max is that
   const double s = def.swarm.spacing / 25.67;
-  const double k = def.uav.speed / 8.0;
+  const double k = def.uav.speed / 4.0;
   VasarhelyiParams p;
   p.v_flock = in.v_flock.value_or(4.0 * k);
-  p.v_max = in.v_max.value_or(8.0 * k);
+  p.v_max = in.v_max.value_or(def.uav.speed);
   p.r0_rep = in.r0_rep.value_or(25.67 * s);
   p.p_rep = in.p_rep.value_or(0.4 * k / s);
   p.v_rep = in.v_rep.value_or(6.2 * k);

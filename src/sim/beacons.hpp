@@ -5,6 +5,12 @@
 // controller gets with its input (the nearest core::kMaxBeacons). Beacons sent
 // during a step are heard from the next step on (double-buffered), so the
 // result does not depend on the thread split.
+//
+// The baselines (docs/baselines.md) beacon every step to the neighbours within
+// the world's beacon_range_m (the radio's range and the algorithm's), heard
+// beacon_delay_steps later (the radio's latency), each receiver missing each
+// beacon with probability beacon_loss (a counter-based draw); a controller
+// gets the nearest beacon_capacity.
 #pragma once
 
 #include <cstddef>
@@ -33,8 +39,10 @@ class Beacons {
                      core::Beacon* out, int thread);
   // UAV i's beacon, when it is due at `step`
   void Send(std::int64_t step, std::size_t i, core::Vec3d position, core::Vec3d target, int thread);
-  // after the step: this step's beacons are heard from the next one on
-  void Publish(ThreadPool& pool);
+  // after step `step`: the beacons sent beacon_delay_steps - 1 steps before it are heard from the next one on
+  void Publish(ThreadPool& pool, std::int64_t step);
+  // the most beacons Heard writes
+  std::int32_t capacity() const { return world_.beacon_capacity; }
 
   std::int64_t sent() const;
   std::int64_t delivered() const;
@@ -50,7 +58,7 @@ class Beacons {
   };
   const World& world_;
   std::vector<Entry> heard_;  // the last beacon of each UAV, as heard this step
-  std::vector<Entry> next_;   // with this step's beacons
+  std::vector<Entry> next_;   // with this step's beacons (beacon_delay_steps x count: the last steps')
   std::vector<std::uint8_t> sent_now_;
   std::vector<Counters> threads_;
 };

@@ -80,7 +80,7 @@ struct Simulation::Stages {
     for (Block& b : blocks) {
       b.inputs.resize(block);
       b.outputs.resize(block);
-      if (beacons.enabled()) b.heard.resize(block * core::kMaxBeacons);
+      if (beacons.enabled()) b.heard.resize(block * static_cast<std::size_t>(beacons.capacity()));
     }
     failing_now.reserve(world.failures.size());
   }
@@ -112,7 +112,7 @@ struct Simulation::Stages {
 };
 
 Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmController> controller)
-    : world_(world), controller_(std::move(controller)) {
+    : world_(world), controller_(controller ? std::move(controller) : MakeSwarmController(world)) {
   // steps are counted in 32 bits per UAV (scenario format 1 allows 1e9)
   if (world.max_steps > std::numeric_limits<std::int32_t>::max()) {
     throw std::invalid_argument("sim.max_time / sim.dt: at most 2^31 - 1 steps");
@@ -206,7 +206,7 @@ void Simulation::Step() {
     ++s.state.failed_count;
   }
   s.radio.Broadcast(s.pool, s.state, step_);
-  s.beacons.Publish(s.pool);
+  s.beacons.Publish(s.pool, step_);
   s.state.x.swap(s.state.next_x);
   s.state.y.swap(s.state.next_y);
   s.state.z.swap(s.state.next_z);
@@ -292,7 +292,7 @@ void Simulation::SenseThinkIntegrate() {
         input.position = core::ToCore(core::Vec3d{st.x[i], st.y[i], st.z[i]});
         s.radio.Deliver(due, i, input, radio);
         if (s.beacons.enabled()) {
-          core::Beacon* heard = blk.heard.data() + (i - b) * core::kMaxBeacons;
+          core::Beacon* heard = blk.heard.data() + (i - b) * static_cast<std::size_t>(s.beacons.capacity());
           input.beacons = heard;
           input.beacon_count = s.beacons.Heard(st, s.grid, step_, i, heard, thread);
         }

@@ -1,5 +1,7 @@
 #include "triflock/sim/swarm_controller.hpp"
 
+#include "triflock/sim/baselines.hpp"
+
 namespace triflock::sim {
 
 void EpbhaSwarm::Init(const World& world) {
@@ -61,5 +63,11 @@ const core::PlanMap* EpbhaSwarm::PlanMapOf(std::int32_t uav) const {
 }
 
 std::unique_ptr<SwarmController> MakeEpbhaSwarm(TraceRecorder* trace) { return std::make_unique<EpbhaSwarm>(trace); }
+
+std::unique_ptr<SwarmController> MakeSwarmController(const World& world, TraceRecorder* trace) {
+  const SwarmAlgorithm algorithm = world.def.swarm.algorithm;
+  if (algorithm == SwarmAlgorithm::kEpbha) return MakeEpbhaSwarm(trace);
+  return MakeBaselineSwarm(algorithm);
+}
 
 }  // namespace triflock::sim

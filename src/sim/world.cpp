@@ -7,6 +7,7 @@
 
 #include "triflock/core/assert.hpp"
 #include "triflock/core/rules.hpp"
+#include "triflock/sim/baselines.hpp"
 #include "obstacle_index.hpp"
 
 namespace triflock::sim {
@@ -91,6 +92,16 @@ void FinishWorld(World& w) {
   // for each UAV: the neighbour's beacon is up to a period old)
   w.beacon_period_steps = def.comms.beacon_hz <= 0.0 ? 0 : StepsPerPeriod(def.comms.beacon_hz, def.sim.dt);
   p.separation_m = static_cast<core::Real>(w.beacon_period_steps > 0 ? 2.0 * def.uav.radius + 2.0 * def.planner.step : 0.0);
+  if (def.swarm.algorithm != SwarmAlgorithm::kEpbha) {
+    // a baseline's neighbour beacons (docs/baselines.md): every step unless comms.beacon_hz says,
+    // within the radio's range and the algorithm's, late and lost as the radio's messages
+    w.beacon_period_steps = def.comms.beacon_hz <= 0.0 ? 1 : StepsPerPeriod(def.comms.beacon_hz, def.sim.dt);
+    w.beacon_range_m = std::min(def.comms.range, BaselineInteractionRange(def));
+    w.beacon_capacity = kBaselineBeacons;
+    w.beacon_delay_steps = w.latency_steps;
+    w.beacon_loss = def.comms.loss;
+    w.beacon_max_age_steps = w.beacon_period_steps + w.beacon_delay_steps;  // a silent (failed) neighbour is forgotten
+  }
   const double half_angle = def.swarm.half_angle_deg * core::kPiD / 180.0;
   w.slot_offset_of_side[0] = core::ToCore(core::SlotOffset(core::Side::kLeft, def.swarm.spacing, half_angle));
   w.slot_offset_of_side[1] = core::ToCore(core::SlotOffset(core::Side::kRight, def.swarm.spacing, half_angle));
@@ -190,6 +201,10 @@ World BuildWorld(const WorldDef& def) {
   w.plan_links = FullLinks(def);
   w.plan_slots = FormationSlots(def.swarm, w.plan_links);
   w.starts = StartPositions(def);
+  // a baseline flies no formation: the lattice only places the starts, and nobody follows anybody
+  if (def.swarm.algorithm != SwarmAlgorithm::kEpbha) {
+    for (core::FormationLink& link : w.plan_links) link.leader = -1;
+  }
 
   // one team, rooted at UAV 0
   w.team_of.assign(n, 0);

@@ -126,7 +126,8 @@ struct PhaseSeconds {
 class Simulation {
  public:
   // threads: 0 = every hardware thread. Outputs are identical for any count.
-  Simulation(const World& world, int threads, std::unique_ptr<SwarmController> controller = MakeEpbhaSwarm());
+  // controller: null = the one swarm.algorithm names (MakeSwarmController).
+  Simulation(const World& world, int threads, std::unique_ptr<SwarmController> controller = nullptr);
   ~Simulation();
 
   // One step, as its stages (src/sim/): failures start, then per block of

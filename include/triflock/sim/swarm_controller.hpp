@@ -71,4 +71,8 @@ class EpbhaSwarm final : public SwarmController {
 
 std::unique_ptr<SwarmController> MakeEpbhaSwarm(TraceRecorder* trace = nullptr);
 
+// The controller of the algorithm the world flies (swarm.algorithm): EpbhaSwarm
+// with `trace`, or a baseline of docs/baselines.md (which records no trace).
+std::unique_ptr<SwarmController> MakeSwarmController(const World& world, TraceRecorder* trace = nullptr);
+
 }  // namespace triflock::sim

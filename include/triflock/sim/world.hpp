@@ -93,6 +93,13 @@ struct World {
   std::int32_t sensor_period_steps = 1;         // sensors sampled every this many steps
   std::int32_t latency_steps = 1;               // a message sent at step k is received at k + this
   std::int32_t beacon_period_steps = 0;         // a UAV beacons every this many steps (0: no beacons)
+  // beacons as the algorithm flown hears them: EPBHA's short-range ones (docs/algorithm.md §12),
+  // or a baseline's neighbour beacons (docs/baselines.md) through the radio's range, latency and loss
+  double beacon_range_m = 1.0;                  // m, heard within this distance
+  std::int32_t beacon_capacity = core::kMaxBeacons;  // the nearest beacons a controller gets
+  std::int32_t beacon_delay_steps = 1;          // a beacon sent at step k is heard from k + this on
+  double beacon_loss = 0.0;                     // probability that one receiver misses one beacon
+  std::int32_t beacon_max_age_steps = 0;        // an older last beacon is no longer used (0: kept for ever)
   double uav_cell_m = 1.0;                      // separation is exact below this distance
 
   std::int32_t team_count() const { return static_cast<std::int32_t>(team_leader.size()); }
