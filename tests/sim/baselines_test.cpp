@@ -241,30 +241,36 @@ std::size_t Components(std::size_t n, const std::vector<Pair>& pairs) {
   return components;
 }
 
-// Olfati-Saber: from random starts in free space to an alpha-lattice.
-TEST(OlfatiSaberFlock, ConvergesToAnAlphaLatticeWithoutContact) {
-  // random starts in a 2.5 m cube, at least 0.4 m apart, whose neighbour graph (r = 1.2 m) is connected
-  const double d = 1.0, r = 1.2;
-  std::uint64_t draw = 7;
+// `count` random starts in the box [0, size] + (0, 0, 10), at least `gap` apart, whose
+// neighbour graph at `range` is connected, as a YAML list (deterministic for a seed)
+std::string RandomConnectedStarts(std::uint64_t seed, Vec3 size, std::size_t count, double gap, double range) {
+  std::uint64_t draw = seed;
   std::vector<Vec3> starts;
-  for (int attempt = 0;; ++attempt) {
+  for (int attempt = 0; attempt < 100000; ++attempt) {
     starts.clear();
-    while (starts.size() < 10) {
-      const Vec3 p{2.5 * UnitFromBits(SplitMix64(draw++)), 2.5 * UnitFromBits(SplitMix64(draw++)),
-                   10 + 2.5 * UnitFromBits(SplitMix64(draw++))};
-      if (std::all_of(starts.begin(), starts.end(), [&](Vec3 q) { return Distance(p, q) >= 0.4; })) starts.push_back(p);
+    while (starts.size() < count) {
+      const Vec3 p{size.x * UnitFromBits(SplitMix64(draw++)), size.y * UnitFromBits(SplitMix64(draw++)),
+                   10 + size.z * UnitFromBits(SplitMix64(draw++))};
+      if (std::all_of(starts.begin(), starts.end(), [&](Vec3 q) { return Distance(p, q) >= gap; })) starts.push_back(p);
     }
     std::vector<Pair> pairs;
     for (std::size_t i = 0; i < starts.size(); ++i) {
       for (std::size_t j = i + 1; j < starts.size(); ++j) {
-        if (Distance(starts[i], starts[j]) < r) pairs.push_back({i, j, 0});
+        if (Distance(starts[i], starts[j]) < range) pairs.push_back({i, j, 0});
       }
     }
     if (Components(starts.size(), pairs) == 1) break;
-    ASSERT_LT(attempt, 10000);
   }
   std::string list;
   for (const Vec3& p : starts) list += fmt::format("{}[{}, {}, {}]", list.empty() ? "" : ", ", p.x, p.y, p.z);
+  return list;
+}
+
+// Olfati-Saber: from random starts in free space to an alpha-lattice.
+TEST(OlfatiSaberFlock, ConvergesToAnAlphaLatticeWithoutContact) {
+  // random starts in a 2.5 m cube, at least 0.4 m apart, whose neighbour graph (r = 1.2 m) is connected
+  const double d = 1.0, r = 1.2;
+  const std::string list = RandomConnectedStarts(7, {2.5, 2.5, 2.5}, 10, 0.4, r);
   const WorldDef def = Load("format: triflock/1\n"
                             "arena: {min: [-20, -20, 0], max: [120, 20, 30]}\n"
                             "sensors: {detect_uavs: false}\n"
@@ -382,6 +388,29 @@ TEST(ReynoldsFlock, StaysOneConnectedComponent) {
   // limited force can lose; docs/baselines.md)
   const Metrics m = sim.metrics();
   EXPECT_TRUE(m.completion_time_s.has_value());  // every UAV arrived
+  EXPECT_EQ(most, 1u);
+}
+
+// Reynolds without a goal, pure boids: from random starts (their neighbour graph at R connected)
+// the flock stays one connected component; it is cohesion that keeps it so
+TEST(ReynoldsFlock, WithoutAGoalStaysOneConnectedComponent) {
+  const std::string list = RandomConnectedStarts(11, {4, 4, 2}, 10, 0.6, 2.0);
+  const WorldDef def = Load("format: triflock/1\n"
+                            "arena: {min: [-20, -20, 0], max: [30, 20, 30]}\n"
+                            "sim: {max_time: 60}\n"
+                            "mission: {goal: [20, 0, 11]}\n"
+                            "algorithms: {reynolds: {w_goal: 0}}\n"
+                            "swarm: {count: 10, algorithm: reynolds, starts: [" + list + "]}\n");
+  const World world = BuildWorld(def);
+  Simulation sim(world, 2);
+  const double range = ResolveReynolds(def).r_neighbour;
+  std::size_t most = Components(10, PairsWithin(sim, range));
+  ASSERT_EQ(most, 1u);
+  while (!sim.Finished()) {
+    sim.Step();
+    most = std::max(most, Components(10, PairsWithin(sim, range)));
+  }
+  EXPECT_EQ(sim.step(), world.max_steps);
   EXPECT_EQ(most, 1u);
 }
 
