@@ -633,4 +633,52 @@ TEST(Faults, SameSeedSameBytesOtherSeedOtherBytes) {
   EXPECT_NE(ReadText(a / "trajectory.csv"), ReadText(c / "trajectory.csv"));
 }
 
+// The baselines (docs/baselines.md) write the same run folder, report and swarm metrics included.
+TEST(Baselines, RunWritesEveryOutputWithTheSwarmMetrics) {
+  for (const char* algorithm : {"reynolds", "olfati-saber", "vasarhelyi"}) {
+    SCOPED_TRACE(algorithm);
+    const fs::path dir = FreshDir(std::string("baseline-") + algorithm);
+    const Result r = RunCli("run " + Scenario("free-space").string() + " -o " + dir.string() +
+                            " --quiet --set swarm.algorithm=" + algorithm);
+    EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+    for (const char* file : {"metrics.json", "trajectory.csv", "events.jsonl", "scenario.resolved.yaml",
+                             "report.html", "timeseries.csv"}) {
+      EXPECT_TRUE(fs::exists(dir / file)) << file;
+    }
+    const nlohmann::json m = ReadJson(dir / "metrics.json");
+    EXPECT_TRUE(m.at("success").get<bool>());
+    EXPECT_GT(m.at("messages").at("sent").get<double>(), 0);
+    for (const char* key : {"safety", "order", "union", "connectivity", "obstacle_safety", "phi_vel", "phi_corr",
+                            "phi_coll", "phi_wall", "phi_disc", "phi_cluster", "fitness"}) {
+      EXPECT_TRUE(m.at("swarm").contains(key)) << key;
+    }
+    const std::string resolved = ReadText(dir / "scenario.resolved.yaml");
+    EXPECT_NE(resolved.find(std::string("algorithm: ") + algorithm), std::string::npos);
+    EXPECT_NE(resolved.find(std::string("  ") + algorithm + ":\n"), std::string::npos) << resolved;
+    // nobody follows anybody, and the modes are the ones docs/baselines.md names
+    std::istringstream trajectory(ReadText(dir / "trajectory.csv"));
+    std::string line;
+    std::getline(trajectory, line);
+    std::set<std::string> modes;
+    bool leaderless = true;
+    while (std::getline(trajectory, line)) {
+      const std::size_t mode_at = line.find(',', line.find(',', line.find(',', line.find(',', line.find(',') + 1) + 1) + 1) + 1);
+      const std::size_t leader_at = line.find(',', mode_at + 1);
+      modes.insert(line.substr(mode_at + 1, leader_at - mode_at - 1));
+      leaderless = leaderless && line.substr(leader_at + 1) == "-1";
+    }
+    EXPECT_TRUE(leaderless);
+    for (const std::string& mode : modes) {
+      EXPECT_TRUE(mode == "cruise" || mode == "avoid_easy" || mode == "done" || mode == "wait") << mode;
+    }
+    EXPECT_TRUE(modes.count("done"));
+  }
+  // a trace records EPBHA's ticks: a baseline refuses it (bad usage)
+  const fs::path dir = FreshDir("baseline-trace");
+  const Result r = RunCli("run " + Scenario("free-space").string() + " -o " + dir.string() + " --trace " +
+                          (dir.parent_path() / "t.trace").string() + " --quiet --set swarm.algorithm=reynolds");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("--trace"), std::string::npos) << r.stderr_text;
+}
+
 }  // namespace
