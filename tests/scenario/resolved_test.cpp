@@ -207,6 +207,33 @@ TEST(ScenarioResolved, OutputIsWrittenOnlyWhenNotTheDefaults) {
   EXPECT_EQ(ResolvedYaml(again), yaml);
 }
 
+TEST(ScenarioResolved, ABaselineWritesEveryParameterItFlies) {
+  for (const char* algorithm : {"reynolds", "olfati-saber", "vasarhelyi"}) {
+    SCOPED_TRACE(algorithm);
+    const std::string text = std::string("format: triflock/1\n"
+                                         "arena: {min: [-5, -5, 0], max: [15, 5, 3]}\n"
+                                         "uav: {speed: 0.7, accel: 3}\n"
+                                         "swarm: {count: 3, spacing: 1.3, algorithm: ") +
+                             algorithm + "}\nmission: {goal: [12, 0, 1.2]}\n"
+                                         "algorithms: {vasarhelyi: {p_rep: 0.5}}\n";
+    const sim::WorldDef world = LoadScenarioText(text, "b.yaml");
+    const std::string yaml = ResolvedYaml(world);
+    EXPECT_NE(yaml.find(std::string("  algorithm: ") + algorithm + "\n"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("  accel: 3\n"), std::string::npos) << yaml;
+    // the parameters the scenario gave, and every parameter of the algorithm flown
+    EXPECT_NE(yaml.find("    p_rep: 0.5\n"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find(std::string("  ") + algorithm + ":\n"), std::string::npos) << yaml;
+    const sim::WorldDef again = LoadScenarioText(yaml, "r.yaml");
+    ExpectSameWorld(world, again);
+    EXPECT_EQ(ResolvedYaml(again), yaml);
+  }
+  // EPBHA writes no algorithms section unless the scenario gives one
+  const sim::WorldDef epbha = LoadScenarioText(
+      "format: triflock/1\narena: {min: [-5, -5, 0], max: [15, 5, 3]}\nswarm: {count: 3}\nmission: {goal: [12, 0, 1.2]}\n",
+      "e.yaml");
+  EXPECT_EQ(ResolvedYaml(epbha).find("algorithms"), std::string::npos);
+}
+
 // Every key of the field lists is described in the format reference.
 struct KeyCollector {
   std::string prefix;
