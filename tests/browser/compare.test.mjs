@@ -4,7 +4,7 @@
 // what a person would see: one chart a metric with every algorithm drawn, and links that lead
 // to the runs' reports.
 //
-//   node compare.test.mjs --triflock BIN --work DIR [--algorithms a,b]
+//   node compare.test.mjs --triflock BIN --work DIR [--algorithms a,b]   (default: all four)
 //
 // Exit status: 0 all passed, 1 a check failed, 77 skipped (no /usr/bin/chromium).
 import assert from 'node:assert/strict';
@@ -23,7 +23,7 @@ const args = Object.fromEntries(
 const chromiumPath = process.env.TRIFLOCK_CHROMIUM ?? '/usr/bin/chromium';
 const triflock = args.triflock;
 const work = resolve(args.work ?? mkdtempSync('/tmp/triflock-browser-compare-'));
-const algorithms = String(args.algorithms ?? 'epbha,reynolds').split(',');
+const algorithms = String(args.algorithms ?? 'epbha,reynolds,olfati-saber,vasarhelyi').split(',');
 const METRICS = ['success', 'contacts', 'time_to_goal_s', 'order', 'safety', 'union', 'fitness', 'messages'];
 
 if (!existsSync(chromiumPath)) {
