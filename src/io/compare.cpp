@@ -3,14 +3,12 @@
 #include "triflock/io/compare.hpp"
 
 #include <algorithm>
-#include <map>
 #include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "sweep_fields.hpp"
-#include "triflock/io/output_error.hpp"
 #include "triflock/io/run_output.hpp"
 #include "triflock/sim/config.hpp"
 
@@ -34,8 +32,8 @@ constexpr std::size_t kUnion = SwarmIndex("union");
 constexpr std::size_t kFitness = SwarmIndex("fitness");
 static_assert(kFitness < kSwarmMetricNames.size());
 
-bool HasMetrics(const SweepRow& r) { return r.uav_count.has_value(); }
-bool IsError(const SweepRow& r) { return (r.exit != 0 && r.exit != 1) || !HasMetrics(r); }
+// a run that did not finish normally (it counts as failed and adds no values)
+bool IsError(const SweepRow& r) { return FailureOf(r) == SweepFailure::kError; }
 
 std::optional<std::int64_t> Contacts(const SweepRow& r) {
   if (!r.uav_obstacle || !r.uav_uav) return std::nullopt;
@@ -188,16 +186,17 @@ std::string CompareMarkdown(const std::vector<CompareRow>& rows, const std::vect
   std::string failed;
   for (const CompareRow& row : rows) {
     const SweepRow& r = row.run;
-    if (r.success) continue;
     std::string why;
-    if (IsError(r)) {
-      why = fmt::format("did not finish (exit {})", r.exit);
-    } else if (!r.time_to_goal_s) {
-      why = "team goal not reached";
-    } else if (!r.completion_time_s) {
-      why = fmt::format("{} of {} UAVs at their goal", r.goals_reached.value_or(0), r.uav_count.value_or(0));
-    } else {
-      why = fmt::format("contacts: {} UAV–obstacle, {} UAV–UAV", r.uav_obstacle.value_or(0), r.uav_uav.value_or(0));
+    switch (FailureOf(r)) {
+      case SweepFailure::kNone: continue;
+      case SweepFailure::kError: why = fmt::format("did not finish (exit {})", r.exit); break;
+      case SweepFailure::kTeamGoalNotReached: why = "team goal not reached"; break;
+      case SweepFailure::kUavsShortOfGoal:
+        why = fmt::format("{} of {} UAVs at their goal", r.goals_reached.value_or(0), r.uav_count.value_or(0));
+        break;
+      case SweepFailure::kContactsOnly:
+        why = fmt::format("contacts: {} UAV–obstacle, {} UAV–UAV", r.uav_obstacle.value_or(0), r.uav_uav.value_or(0));
+        break;
     }
     const std::string name = RunName(r);
     failed += row.report.empty() ? fmt::format("- {}, {}: {}\n", r.algorithm, name, why)

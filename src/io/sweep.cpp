@@ -66,16 +66,12 @@ nlohmann::ordered_json Totals(const std::vector<const SweepRow*>& rows) {
     uav += u;
     if (o + u > 0) ++with_contacts;
     if (r->time_to_goal_s) ++goal;
-    if (!r->success) {
-      if ((r->exit != 0 && r->exit != 1) || !r->uav_count) {
-        ++errors;
-      } else if (!r->time_to_goal_s) {
-        ++not_reached;
-      } else if (!r->completion_time_s) {
-        ++short_of_goal;
-      } else {
-        ++contacts_only;
-      }
+    switch (FailureOf(*r)) {
+      case SweepFailure::kNone: break;
+      case SweepFailure::kError: ++errors; break;
+      case SweepFailure::kTeamGoalNotReached: ++not_reached; break;
+      case SweepFailure::kUavsShortOfGoal: ++short_of_goal; break;
+      case SweepFailure::kContactsOnly: ++contacts_only; break;
     }
     if (const auto ratio = r->PathRatio()) ratios.push_back(*ratio);
   }
@@ -232,6 +228,14 @@ SweepRow Fly(const SweepOptions& options, const SweepRun& job) {
 }
 
 }  // namespace
+
+SweepFailure FailureOf(const SweepRow& r) {
+  if (r.success) return SweepFailure::kNone;
+  if ((r.exit != 0 && r.exit != 1) || !r.uav_count) return SweepFailure::kError;
+  if (!r.time_to_goal_s) return SweepFailure::kTeamGoalNotReached;
+  if (!r.completion_time_s) return SweepFailure::kUavsShortOfGoal;
+  return SweepFailure::kContactsOnly;
+}
 
 fs::path RunFolder(const SweepRun& run) {
   const fs::path name = fmt::format("{}-s{}", run.scenario, run.row_seed);

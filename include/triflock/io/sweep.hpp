@@ -50,6 +50,12 @@ struct SweepRow {
   std::optional<double> PathRatio() const;
 };
 
+// A failed run's first cause, in this order (summary.json `failures`, compare.md's failed runs):
+// the run did not finish normally (exit other than 0 or 1, or no metrics), the team goal was never
+// reached, some UAV never reached its goal, contacts only.
+enum class SweepFailure { kNone, kError, kTeamGoalNotReached, kUavsShortOfGoal, kContactsOnly };
+SweepFailure FailureOf(const SweepRow& row);
+
 inline constexpr std::string_view kSweepCsvHeader =
     "scenario,seed,exit,success,uav_count,goals_reached,uav_obstacle,uav_uav,time_to_goal_s,completion_time_s,"
     "leader_path_m,optimum_m,path_ratio,messages_sent,wall_time_s";
