@@ -93,8 +93,9 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   const Plane plane = PlaneOf(phase, params);
   UpdateLayer(params, state, phase, s);
 
+  const Mode cls = Classify(plane, s);  // (Plan's, and the message's below)
   Decision decision =
-      reached ? GoalReached(params, state, input.time_s, at) : Plan(params, state, plane, s, at, goal, is_slot);
+      reached ? GoalReached(params, state, input.time_s, at) : Plan(params, state, plane, s, cls, at, goal, is_slot);
   Boost(params, state, at, goal, is_slot, &decision);
   if (decision.move) {
     SetTarget(params, state, at, decision.dir);
@@ -106,7 +107,7 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   // open-loop messaging: a leader sends its new coordinate unless avoiding (NULL)
   // after the dissolve a relay goes on guiding its followers to its own final
   // slot; they learn of the dissolve once it is there (ControllerStep)
-  if (Guides(params, *state) && decision.move && Classify(plane, s) == Mode::kCruise &&
+  if (Guides(params, *state) && decision.move && cls == Mode::kCruise &&
       state->maneuver == Maneuver::kNone) {
     out->send = true;
     out->message = MakeMessage(params, state, MessageKind::kPosition, state->target);
@@ -348,13 +349,9 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
         if (BeaconBlocks(params, input, state->target, to)) p.blocked[d] = true;
       }
     }
-    if (!out.send) {
-      Decide(params, state, input, p, goal_changed, &out);
-    } else {  // the first message stands unless the decision sends its own
-      ControllerOutput decided = out;
-      Decide(params, state, input, p, goal_changed, &decided);
-      if (decided.send) out = decided;
-    }
+    // (a first message, above, stands unless the decision sends its own: Decide
+    // only ever sets out.send and replaces out.message)
+    Decide(params, state, input, p, goal_changed, &out);
   } else {
     InFlightReflex(params, state, input);
   }

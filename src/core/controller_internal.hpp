@@ -153,6 +153,25 @@ inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const
   return found;
 }
 
+// GreedyMove's results in the decision's search plane, computed the first time
+// a rule asks (Plan, the trail, boundary following) and kept: within one
+// decision the perception, the position and the goal stay the same.
+struct GreedyMoves {
+  bool known = false;
+  bool found = false;  // GreedyMove's result: a free move lowers the cost
+  bool any = false;
+  Dir best = Dir::kFront;
+  Dir best_any = Dir::kFront;
+};
+inline const GreedyMoves& Greedy(const ControllerParams& params, const Plane& plane, const Perception& s, Vec3 at,
+                                 Vec3 goal, GreedyMoves* moves) {
+  if (!moves->known) {
+    moves->found = GreedyMove(params, plane, s, at, goal, &moves->best, &moves->any, &moves->best_any);
+    moves->known = true;
+  }
+  return *moves;
+}
+
 // The search phase for a UAV at `at` flying to `goal` (docs/algorithm.md §3),
 // with its progress bookkeeping; sets *reached when the goal is reached in
 // both planes. (Inline: every decision runs it.)
@@ -216,9 +235,10 @@ inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state,
   return phase;
 }
 
-// The search plane's decision for a UAV standing on a lattice coordinate.
+// The search plane's decision for a UAV standing on a lattice coordinate
+// (`cls`: Classify's for the plane, below).
 Decision Plan(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
-              Vec3 at, Vec3 goal, bool is_slot);
+              Mode cls, Vec3 at, Vec3 goal, bool is_slot);
 
 // ---------------------------------------------------------------- EPBHA
 // Obstacle class of the active sensors in the search plane (docs/algorithm.md §4).
@@ -250,10 +270,10 @@ struct ManeuverStep {
   Decision decision;
 };
 // `cls`: Classify's; `cost`: PlaneCost at `at`; `held`: the held coordinate of
-// the phase, `off_hold`: the UAV is off it (Plan).
+// the phase, `off_hold`: the UAV is off it; `moves`: the decision's greedy moves (Plan).
 ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
                           const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Real cost, Real held,
-                          bool off_hold);
+                          bool off_hold, GreedyMoves* moves);
 
 // No free move lowers the cost toward the goal: start the maneuver of the
 // obstacle class `cls` against `blocked` (the best move ignoring sensors).
@@ -357,9 +377,10 @@ void TrailClear(Trail* t);
 // Records a position the leader flew through (or commanded, free at its decision).
 void TrailRecord(Trail* t, Vec3 p);
 // A follower blocked on the way to its slot retraces the trail: true when the
-// trail decides this decision (*out), false when the slot rules decide.
+// trail decides this decision (*out), false when the slot rules decide
+// (`moves`: the decision's greedy moves toward the slot, Plan's).
 bool TrailStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
-               Vec3 at, Vec3 slot, Mode cls, Decision* out);
+               Vec3 at, Vec3 slot, Mode cls, GreedyMoves* moves, Decision* out);
 
 // ---------------------------------------------------------------- planning map
 // The planning map (plan_map.cpp, docs/algorithm.md §12), in the UAV's ControllerWorkspace.

@@ -244,12 +244,9 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
 // (docs/algorithm.md §4 "No livelock", §5 "The other way round"), then a step
 ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
                             const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Real cost, Real held,
-                            bool off_hold) {
-  Dir best = Dir::kFront;
-  Dir best_blocked = Dir::kFront;
-  bool any = false;
-  const bool free_move = GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked);
-  if ((free_move && cost < PlaneCost(plane, state->hit_point, goal) - kEps) || !any) {
+                            bool off_hold, GreedyMoves* moves) {
+  const GreedyMoves& greedy = Greedy(params, plane, s, at, goal, moves);
+  if ((greedy.found && cost < PlaneCost(plane, state->hit_point, goal) - kEps) || !greedy.any) {
     ResetManeuver(state);  // closer than where the obstacle was met: leave it
     return {true, {}};
   }
@@ -373,13 +370,13 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
 
 ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
                           const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Real cost, Real held,
-                          bool off_hold) {
+                          bool off_hold, GreedyMoves* moves) {
   switch (state->maneuver) {
     case Maneuver::kClimb: return {false, ClimbStep(params, state, plane, s, at, goal)};
     case Maneuver::kCross: return CrossStep(params, state, plane, s, at, goal);
     case Maneuver::kBackOut: return {false, BackOutStep(params, state, plane, s, at, goal, cls)};
     case Maneuver::kFollow:
-      return FollowManeuver(params, state, plane, s, at, goal, is_slot, cls, cost, held, off_hold);
+      return FollowManeuver(params, state, plane, s, at, goal, is_slot, cls, cost, held, off_hold, moves);
     case Maneuver::kNone: break;
   }
   TRIFLOCK_ASSERT(state->maneuver == Maneuver::kNone);

@@ -7,8 +7,8 @@
 namespace triflock::core::detail {
 
 Decision Plan(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
-              Vec3 at, Vec3 goal, bool is_slot) {
-  const Mode cls = Classify(plane, s);
+              Mode cls, Vec3 at, Vec3 goal, bool is_slot) {
+  GreedyMoves moves;
   const Real cost = PlaneCost(plane, at, goal);
 
   // keep-out reflex: something unseen came too close, step away from it first
@@ -33,7 +33,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
   if (is_slot && params.workspace && (!state->dissolved || !params.workspace->trail.final_retraced) &&
       !(state->dissolved && mapping)) {
     Decision d;
-    if (TrailStep(params, state, plane, s, at, goal, cls, &d)) return d;
+    if (TrailStep(params, state, plane, s, at, goal, cls, &moves, &d)) return d;
   }
 
   // planning with memory: a UAV planning for itself whose reactive rules have
@@ -51,7 +51,8 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
   }
 
   if (state->maneuver != Maneuver::kNone) {
-    const ManeuverStep step = StepManeuver(params, state, plane, s, at, goal, is_slot, cls, cost, held, off_hold);
+    const ManeuverStep step =
+        StepManeuver(params, state, plane, s, at, goal, is_slot, cls, cost, held, off_hold, &moves);
     if (!step.done) return step.decision;
   }
 
@@ -60,26 +61,21 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
     const Dir toward = DirOf(plane.n, held > at[plane.n]);
     if (!Blocked(s, toward)) return Move(toward, state->layered ? Mode::kLayered : cls);
   }
-  Dir best = Dir::kFront;
-  Dir best_blocked = Dir::kFront;
-  bool any = false;
+  const GreedyMoves& greedy = Greedy(params, plane, s, at, goal, &moves);
   if (state->stall > kStallLimit) {
     // no progress for too long (e.g. greedy and maneuvers trading places): follow
     state->stall = 0;
     state->best_cost = cost;
     // (no move lowers the cost at all: the lattice point nearest the goal,
     // below; there is no blocked direction of the plane to follow from)
-    GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked);
-    if (any) return StartFollow(params, state, plane, s, at, goal, best_blocked, AvoidClass(cls));
+    if (greedy.any) return StartFollow(params, state, plane, s, at, goal, greedy.best_any, AvoidClass(cls));
   }
-  if (GreedyMove(params, plane, s, at, goal, &best, &any, &best_blocked)) {
-    return Move(best, state->layered ? Mode::kLayered : cls);
-  }
-  if (!any) return Hover(Mode::kWait);  // the lattice's closest point to the goal
+  if (greedy.found) return Move(greedy.best, state->layered ? Mode::kLayered : cls);
+  if (!greedy.any) return Hover(Mode::kWait);  // the lattice's closest point to the goal
   // blocked toward the goal. A follower near its slot hovers there: the slot
   // moves on with the leader, and its residual is formation error, not a maze.
   if (is_slot && !state->dissolved && WithinSpacing(params, at, goal)) return Hover(Mode::kWait);
-  return StartManeuver(params, state, plane, s, at, goal, is_slot, cls, best_blocked);
+  return StartManeuver(params, state, plane, s, at, goal, is_slot, cls, greedy.best_any);
 }
 
 }  // namespace triflock::core::detail

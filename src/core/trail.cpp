@@ -138,7 +138,7 @@ void TrailRecord(Trail* t, Vec3 p) {
 }
 
 bool TrailStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
-               Vec3 at, Vec3 slot, Mode cls, Decision* out) {
+               Vec3 at, Vec3 slot, Mode cls, GreedyMoves* moves, Decision* out) {
   Trail* t = &params.workspace->trail;
   if (t->count < 2 || (t->cursor < 0 && t->retraced)) return false;
   const Vec3 newest = TrailPoint(*t, t->count - 1);
@@ -146,10 +146,8 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
   // (before the greedy move, which costs more: a follower flying in its slot
   // decides here every time)
   if (t->cursor < 0 && (near_leader || WithinSpacing(params, at, slot))) return false;
-  Dir best = Dir::kFront;
-  Dir best_any = Dir::kFront;
-  bool any = false;
-  const bool free_to_slot = GreedyMove(params, plane, s, at, slot, &best, &any, &best_any) || !any;
+  const GreedyMoves& greedy = Greedy(params, plane, s, at, slot, moves);
+  const bool free_to_slot = greedy.found || !greedy.any;
   if (t->cursor < 0) {
     // the way to the slot has just been blocked (the slot rules would start a
     // maneuver; one under way is left to finish) away from the leader's last places
