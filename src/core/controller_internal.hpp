@@ -197,7 +197,12 @@ inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state,
     return !GreedyMove(params, PlaneOf(ph, params), s, at, goal, &best, &any, &any_best);
   };
   const bool xy_done = done_in(Phase::kXY, dx * dx + dy * dy);
-  const bool yz_done = done_in(Phase::kYZ, dy * dy + dz * dz);
+  // (the YZ search's test, a greedy move, only where its answer counts: the goal
+  // is reached in both planes, or a fixed goal's YZ search may go back to settle
+  // x, below; a follower flying its XY search never asks)
+  const bool yz_counts = xy_done || (state->phase == Phase::kYZ && !goal_changed && params.workspace && !is_slot &&
+                                     state->maneuver == Maneuver::kNone);
+  const bool yz_done = yz_counts && done_in(Phase::kYZ, dy * dy + dz * dz);
   // the YZ search holds x: it lasts while x stays within accuracy of the goal
   // (or a YZ maneuver has left the plane on purpose), so its own sideways
   // moves do not send it back to the XY search
