@@ -292,8 +292,13 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     out.repaired = state->leader != before || state->root;
   }
 
-  for (int d = 0; d < kDirCount; ++d) {
-    if (std::isnan(input.sensors.range_m[d])) ++state->nan_readings;  // a faulty reading
+  // a faulty reading is not a number; so is the six's sum when one is (or two
+  // infinities cancel), which spares the usual tick testing them one by one
+  const Real* range = input.sensors.range_m;
+  if (std::isnan(range[0] + range[1] + range[2] + range[3] + range[4] + range[5])) {
+    for (int d = 0; d < kDirCount; ++d) {
+      if (std::isnan(range[d])) ++state->nan_readings;
+    }
   }
   const bool at_target = input.position == state->target;
 
