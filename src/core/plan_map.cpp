@@ -72,22 +72,21 @@ Vec3 CentreOf(const PlanMap& m, std::uint32_t k) {
           m.origin[2] + static_cast<Real>(z) * CellM(m)};
 }
 
-// The neighbour of cell k in direction d (-1: off the grid).
-std::int32_t Neighbour(const PlanMap& m, std::uint32_t k, Dir d) {
+// The six neighbours of cell k, in the order of Dir (-1: off the grid). (All
+// at once: the cell's coordinates are two divisions, and a decision asks for
+// most of the six.)
+void Neighbours(const PlanMap& m, std::uint32_t k, std::int32_t* out) {
   const std::uint32_t nx = m.n[0];
   const std::uint32_t nxy = nx * m.n[1];
   const std::uint32_t x = k % nx;
   const std::uint32_t y = (k / nx) % m.n[1];
   const std::uint32_t z = k / nxy;
-  switch (d) {
-    case Dir::kFront: return x + 1 < nx ? static_cast<std::int32_t>(k + 1) : -1;
-    case Dir::kBack: return x > 0 ? static_cast<std::int32_t>(k - 1) : -1;
-    case Dir::kLeft: return y + 1u < m.n[1] ? static_cast<std::int32_t>(k + nx) : -1;
-    case Dir::kRight: return y > 0 ? static_cast<std::int32_t>(k - nx) : -1;
-    case Dir::kTop: return z + 1u < m.n[2] ? static_cast<std::int32_t>(k + nxy) : -1;
-    case Dir::kBottom: return z > 0 ? static_cast<std::int32_t>(k - nxy) : -1;
-  }
-  return -1;
+  out[static_cast<int>(Dir::kFront)] = x + 1 < nx ? static_cast<std::int32_t>(k + 1) : -1;
+  out[static_cast<int>(Dir::kBack)] = x > 0 ? static_cast<std::int32_t>(k - 1) : -1;
+  out[static_cast<int>(Dir::kLeft)] = y + 1u < m.n[1] ? static_cast<std::int32_t>(k + nx) : -1;
+  out[static_cast<int>(Dir::kRight)] = y > 0 ? static_cast<std::int32_t>(k - nx) : -1;
+  out[static_cast<int>(Dir::kTop)] = z + 1u < m.n[2] ? static_cast<std::int32_t>(k + nxy) : -1;
+  out[static_cast<int>(Dir::kBottom)] = z > 0 ? static_cast<std::int32_t>(k - nxy) : -1;
 }
 
 // x rounded toward zero. (In 32 bits: a float of magnitude 2^24 or more is
@@ -244,10 +243,12 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
   ClearBits(m, own, kSuspect);
   SetVisited(m, own, true);
   const Vec3 centre = CentreOf(m, own);
+  std::int32_t around[kDirCount];
+  Neighbours(m, own, around);
   for (int d = 0; d < kDirCount; ++d) {
     const Dir dir = static_cast<Dir>(d);
     if (!s.active[d]) {
-      const std::int32_t j = Neighbour(m, own, dir);
+      const std::int32_t j = around[d];
       if (j >= 0) {
         ClearBits(m, static_cast<std::uint32_t>(j), kSuspect);
         SetPresumed(m, static_cast<std::uint32_t>(j), false);
@@ -260,14 +261,16 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
     }
     if (!centred) continue;
     std::int32_t k = CellOf(m, at + (s.reading[d] + 0.5f * params.step_m) * UnitOf(dir), false);
-    if (k == static_cast<std::int32_t>(own)) k = Neighbour(m, own, dir);
+    if (k == static_cast<std::int32_t>(own)) k = around[d];
     if (k < 0 || k == static_cast<std::int32_t>(goal) || Visited(m, static_cast<std::uint32_t>(k))) continue;
     if (!Marked(m, static_cast<std::uint32_t>(k))) {
       if (AxisOf(dir) != 2) {
         Suspect(m, static_cast<std::uint32_t>(k));
       } else {  // a plate seen over or under: the cells beside it are presumed occupied
+        std::int32_t beside[kDirCount];
+        Neighbours(m, static_cast<std::uint32_t>(k), beside);
         for (int b = 0; b < 4; ++b) {
-          const std::int32_t j = Neighbour(m, static_cast<std::uint32_t>(k), static_cast<Dir>(b));
+          const std::int32_t j = beside[b];
           if (j >= 0 && !Visited(m, static_cast<std::uint32_t>(j))) SetPresumed(m, static_cast<std::uint32_t>(j), true);
         }
       }
@@ -447,9 +450,11 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
       axes[j - 1] = t;
     }
   }
+  std::int32_t around[kDirCount];
+  Neighbours(m, own, around);
   for (int i = 0; i < 6; ++i) {
     const Dir d = DirOf(axes[i / 2], i % 2 == 0);
-    const std::int32_t j = Neighbour(m, own, d);
+    const std::int32_t j = around[static_cast<int>(d)];
     if (j < 0) continue;
     const std::uint8_t v = Nibble(m, static_cast<std::uint32_t>(j));
     const bool blocked = (v & occupied) || (m.tier == 2 && Presumed(m, static_cast<std::uint32_t>(j)));
