@@ -29,6 +29,15 @@ endif()
 # another (the size a flight ships: tools/firmware.sh's build-fw-size)
 option(TRIFLOCK_PORT_LTO "link-time optimisation" OFF)
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${TRIFLOCK_PORT_LTO})
+# ... and, built for size so, no interprocedural constant propagation or argument splitting (their
+# clones of the core's rules cost more flash than they save) and no loop-header copying: about 400
+# bytes of the flight path's flash (docs/firmware.md, "Sizes"; without link-time optimisation they
+# save nothing there). Given to the link too, where link-time optimisation compiles.
+if(TRIFLOCK_PORT_LTO)
+  set(TRIFLOCK_SIZE_FLAGS -fno-ipa-cp -fno-ipa-sra -fno-tree-ch)
+  add_compile_options("$<$<CONFIG:MinSizeRel>:${TRIFLOCK_SIZE_FLAGS}>")
+  add_link_options("$<$<CONFIG:MinSizeRel>:${TRIFLOCK_SIZE_FLAGS}>")
+endif()
 
 set(TRIFLOCK_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 set(TRIFLOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
