@@ -93,8 +93,9 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   const Plane plane = PlaneOf(phase, params);
   UpdateLayer(params, state, phase, s);
 
+  const Mode cls = Classify(plane, s);  // (Plan's, and the message's below)
   Decision decision =
-      reached ? GoalReached(params, state, input.time_s, at) : Plan(params, state, plane, s, at, goal, is_slot);
+      reached ? GoalReached(params, state, input.time_s, at) : Plan(params, state, plane, s, cls, at, goal, is_slot);
   Boost(params, state, at, goal, is_slot, &decision);
   if (decision.move) {
     SetTarget(params, state, at, decision.dir);
@@ -106,7 +107,7 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   // open-loop messaging: a leader sends its new coordinate unless avoiding (NULL)
   // after the dissolve a relay goes on guiding its followers to its own final
   // slot; they learn of the dissolve once it is there (ControllerStep)
-  if (Guides(params, *state) && decision.move && Classify(plane, s) == Mode::kCruise &&
+  if (Guides(params, *state) && decision.move && cls == Mode::kCruise &&
       state->maneuver == Maneuver::kNone) {
     out->send = true;
     out->message = MakeMessage(params, state, MessageKind::kPosition, state->target);
@@ -291,8 +292,13 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     out.repaired = state->leader != before || state->root;
   }
 
-  for (int d = 0; d < kDirCount; ++d) {
-    if (std::isnan(input.sensors.range_m[d])) ++state->nan_readings;  // a faulty reading
+  // a faulty reading is not a number; so is the six's sum when one is (or two
+  // infinities cancel), which spares the usual tick testing them one by one
+  const Real* range = input.sensors.range_m;
+  if (std::isnan(range[0] + range[1] + range[2] + range[3] + range[4] + range[5])) {
+    for (int d = 0; d < kDirCount; ++d) {
+      if (std::isnan(range[d])) ++state->nan_readings;
+    }
   }
   const bool at_target = input.position == state->target;
 
@@ -348,13 +354,9 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
         if (BeaconBlocks(params, input, state->target, to)) p.blocked[d] = true;
       }
     }
-    if (!out.send) {
-      Decide(params, state, input, p, goal_changed, &out);
-    } else {  // the first message stands unless the decision sends its own
-      ControllerOutput decided = out;
-      Decide(params, state, input, p, goal_changed, &decided);
-      if (decided.send) out = decided;
-    }
+    // (a first message, above, stands unless the decision sends its own: Decide
+    // only ever sets out.send and replaces out.message)
+    Decide(params, state, input, p, goal_changed, &out);
   } else {
     InFlightReflex(params, state, input);
   }
