@@ -8,42 +8,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "process.hpp"
+#include "cli.hpp"
 #include "triflock/io/sweep.hpp"
 
 namespace triflock::test {
 namespace {
 
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  for (std::string f; std::getline(in, f, ',');) out.push_back(f);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-int Triflock(const std::vector<std::string>& args, const fs::path& prefix) {
-  Child child(args, prefix);
-  EXPECT_TRUE(child.Wait(std::chrono::seconds(300)));
-  return child.exit_code();
-}
-
 // three tiny worlds, written once for every test here
 const fs::path& TinyWorlds() {
-  static const fs::path dir = [] {
-    const fs::path d = ScratchDir("sweep-worlds");
-    EXPECT_EQ(Triflock({"worlds", "--count", "3", "--seed", "2", "--uavs", "3", "-o", d.string()}, d / "log"), 0);
-    fs::remove(d / "log.stdout");
-    fs::remove(d / "log.stderr");
-    return d;
-  }();
+  static const fs::path dir = GeneratedWorlds("sweep-worlds", 3);
   return dir;
 }
 
