@@ -12,47 +12,16 @@ import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import { check, finish, launch, parseArgs, prepare } from './harness.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const args = Object.fromEntries(
-  process.argv.slice(2).reduce((pairs, arg, i, all) => {
-    if (arg.startsWith('--')) pairs.push([arg.slice(2), all[i + 1]?.startsWith('--') ? true : all[i + 1] ?? true]);
-    return pairs;
-  }, []),
-);
-const chromiumPath = process.env.TRIFLOCK_CHROMIUM ?? '/usr/bin/chromium';
+const args = parseArgs();
 const triflock = args.triflock;
 const work = resolve(args.work ?? mkdtempSync('/tmp/triflock-browser-compare-'));
 const algorithms = String(args.algorithms ?? 'epbha,reynolds,olfati-saber,vasarhelyi').split(',');
 const METRICS = ['success', 'contacts', 'time_to_goal_s', 'order', 'safety', 'union', 'fitness', 'messages'];
 
-if (!existsSync(chromiumPath)) {
-  console.log(`SKIP: ${chromiumPath} not found; install Debian's chromium (apt-get install chromium)`);
-  process.exit(77);
-}
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch {
-  console.error(`playwright-core is not installed: run npm ci in ${here}`);
-  process.exit(1);
-}
-if (!triflock || !existsSync(triflock)) {
-  console.error(`the triflock binary is missing (--triflock ${triflock}): build it first`);
-  process.exit(1);
-}
-
-const results = [];
-async function check(name, fn) {
-  try {
-    await fn();
-    results.push([name, null]);
-    console.log(`ok - ${name}`);
-  } catch (error) {
-    results.push([name, error]);
-    console.log(`not ok - ${name}\n  ${String(error?.stack ?? error).split('\n').slice(0, 6).join('\n  ')}`);
-  }
-}
+const chromium = await prepare(here, triflock);
 
 function triflockRun(argv) {
   const run = spawnSync(triflock, argv, { encoding: 'utf8', timeout: 240_000 });
@@ -77,15 +46,7 @@ await check('triflock compare writes compare.html', () => {
   assert.equal(runs, 2 * algorithms.length * 2);
 });
 
-const browser = await chromium.launchPersistentContext(mkdtempSync(join(work, 'profile-')), {
-  executablePath: chromiumPath,
-  headless: true,
-  args: [
-    '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
-  ],
-  viewport: { width: 1400, height: 1000 },
-});
+const browser = await launch(chromium, work);
 
 try {
   if (existsSync(page)) await checkPage();
@@ -176,6 +137,4 @@ async function checkPage() {
   await tab.close();
 }
 
-const failed = results.filter(([, error]) => error).length;
-console.log(`${results.length - failed} passed, ${failed} failed`);
-process.exit(failed ? 1 : 0);
+finish();

@@ -10,16 +10,11 @@ import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import { check, finish, launch, parseArgs, prepare } from './harness.mjs';
 import { decodePng, pixelStats } from './png.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const args = Object.fromEntries(
-  process.argv.slice(2).reduce((pairs, arg, i, all) => {
-    if (arg.startsWith('--')) pairs.push([arg.slice(2), all[i + 1]?.startsWith('--') ? true : all[i + 1] ?? true]);
-    return pairs;
-  }, []),
-);
-const chromiumPath = process.env.TRIFLOCK_CHROMIUM ?? '/usr/bin/chromium';
+const args = parseArgs();
 const triflock = args.triflock;
 const scenario = resolve(args.scenario ?? join(here, 'scenario.yaml'));
 const work = resolve(args.work ?? mkdtempSync('/tmp/triflock-browser-'));
@@ -27,35 +22,9 @@ const large = Boolean(args.large);
 const XSS_NAME = '<img src=x onerror=alert(1)>';
 const MAX_REPORT_BYTES = 25 * 1000 * 1000;
 
-if (!existsSync(chromiumPath)) {
-  console.log(`SKIP: ${chromiumPath} not found; install Debian's chromium (apt-get install chromium)`);
-  process.exit(77);
-}
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch {
-  console.error(`playwright-core is not installed: run npm ci in ${here}`);
-  process.exit(1);
-}
-if (!triflock || !existsSync(triflock)) {
-  console.error(`the triflock binary is missing (--triflock ${triflock}): build it first`);
-  process.exit(1);
-}
+const chromium = await prepare(here, triflock);
 
 // --- checks
-
-const results = [];
-async function check(name, fn) {
-  try {
-    await fn();
-    results.push([name, null]);
-    console.log(`ok - ${name}`);
-  } catch (error) {
-    results.push([name, error]);
-    console.log(`not ok - ${name}\n  ${String(error?.stack ?? error).split('\n').slice(0, 6).join('\n  ')}`);
-  }
-}
 
 function runTriflock(scenarioFile, outDir) {
   rmSync(outDir, { recursive: true, force: true });
@@ -126,15 +95,7 @@ function assertClean(seen) {
 // --- main
 
 mkdirSync(work, { recursive: true });
-const browser = await chromium.launchPersistentContext(mkdtempSync(join(work, 'profile-')), {
-  executablePath: chromiumPath,
-  headless: true,
-  args: [
-    '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
-  ],
-  viewport: { width: 1400, height: 1000 },
-});
+const browser = await launch(chromium, work);
 
 try {
   if (large) await largeRun();
@@ -312,6 +273,4 @@ async function largeRun() {
   });
 }
 
-const failed = results.filter(([, error]) => error).length;
-console.log(`${results.length - failed} passed, ${failed} failed`);
-process.exit(failed ? 1 : 0);
+finish();
