@@ -73,7 +73,9 @@ target_compile_options(triflock_trace PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptio
 file(GLOB TRIFLOCK_SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)
 add_library(triflock_sim STATIC ${TRIFLOCK_SIM_SOURCES})
 target_link_libraries(triflock_sim PUBLIC triflock_core Threads::Threads)
-target_compile_options(triflock_sim PRIVATE ${TRIFLOCK_WARNINGS})
+# -fno-math-errno: a square root is one instruction, which loops can vectorise
+# (the values are the same; nothing in the simulator reads errno)
+target_compile_options(triflock_sim PRIVATE ${TRIFLOCK_WARNINGS} -fno-math-errno)
 
 # --- scenario format 1
 file(GLOB TRIFLOCK_SCENARIO_SOURCES CONFIGURE_DEPENDS src/scenario/*.cpp)

@@ -123,7 +123,7 @@ Simulation::Simulation(const World& world, int threads, std::unique_ptr<SwarmCon
                                      whole ? std::max<std::size_t>(1, static_cast<std::size_t>(world.count)) : kBlock);
   // the swarm metrics' neighbour pairs, found by the contact sweep where it can
   const SwarmMetricParams p = SwarmMetricParamsOf(world_);
-  stages_->grid.ListNeighbours(p.neighbour_range_m, p.contact_m);
+  stages_->grid.ListNeighbours(p.neighbour_range_m);
   controller_->Init(world_);
 }
 
@@ -142,7 +142,7 @@ const std::vector<Event>& Simulation::events() const { return stages_->observer.
 void Simulation::set_swarm_metrics(bool on) {
   stages_->observer.set_swarm_metrics(on);
   const SwarmMetricParams p = SwarmMetricParamsOf(world_);
-  stages_->grid.ListNeighbours(on ? p.neighbour_range_m : 0.0, p.contact_m);
+  stages_->grid.ListNeighbours(on ? p.neighbour_range_m : 0.0);
 }
 bool Simulation::MissionAccomplished() const { return stages_->observer.MissionAccomplished(stages_->state); }
 

@@ -53,15 +53,6 @@ void Unite(std::int32_t* parent, std::int32_t a, std::int32_t b) {
   }
 }
 
-// the distance from p to the box (0 inside)
-double DistanceOutside(const Box& box, Vec3 p) {
-  const double gx = std::max({box.min.x - p.x, 0.0, p.x - box.max.x});
-  const double gy = std::max({box.min.y - p.y, 0.0, p.y - box.max.y});
-  const double gz = std::max({box.min.z - p.z, 0.0, p.z - box.max.z});
-  if (gx == 0.0 && gy == 0.0 && gz == 0.0) return 0.0;  // inside (the usual case): no square root
-  return std::sqrt(gx * gx + gy * gy + gz * gz);
-}
-
 // the smallest eigenvalue of the symmetric tridiagonal matrix (alpha on the
 // diagonal, beta beside it), by bisection on its Sturm sequence
 double SmallestEigenvalue(const std::vector<double>& alpha, const std::vector<double>& beta) {
@@ -235,48 +226,101 @@ void SwarmMetrics::SetPrevious(const SwarmState& state) {
 }
 
 void SwarmMetrics::Slots(const UavGrid& grid, std::size_t first, std::size_t last) {
-  // each UAV's slot in the grid's cell order; every slot its own root
+  // each UAV's slot in the grid's cell order; every slot its own root, of a
+  // component of one, with no neighbour yet
   const std::int32_t* ids = grid.ids();
   std::int32_t* slot = slot_.data();
   std::int32_t* parent = parent_.data();
+  double* align = align_.data();
+  std::int32_t* links = links_.data();
+  std::int32_t* size = size_.data();
   for (std::size_t k = first; k < last; ++k) {
     slot[static_cast<std::size_t>(ids[k])] = static_cast<std::int32_t>(k);
     parent[k] = static_cast<std::int32_t>(k);  // the union-find's leaves
+    // the pair sweep's sums from nothing
+    align[k] = 0.0;
+    links[k] = 0;
+    size[k] = 1;
   }
 }
+
+namespace {
+
+// c UAVs' velocities over the step ((now - before) / dt, axis by axis: v),
+// their speeds, the squared distances of their positions outside `inside`
+// (0 within), and before moves on to now: one branch-free loop over
+// contiguous arrays, restrict so that it vectorises unversioned
+void Velocities(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                double* __restrict bx, double* __restrict by, double* __restrict bz, double* __restrict vx,
+                double* __restrict vy, double* __restrict vz, double* __restrict speed, double* __restrict out2,
+                std::size_t c, double inv_dt, const Box& inside) {
+  const double lx = inside.min.x, ly = inside.min.y, lz = inside.min.z;
+  const double hx = inside.max.x, hy = inside.max.y, hz = inside.max.z;
+  for (std::size_t j = 0; j < c; ++j) {
+    const double ux = (x[j] - bx[j]) * inv_dt;
+    const double uy = (y[j] - by[j]) * inv_dt;
+    const double uz = (z[j] - bz[j]) * inv_dt;
+    bx[j] = x[j];
+    by[j] = y[j];
+    bz[j] = z[j];
+    vx[j] = ux;
+    vy[j] = uy;
+    vz[j] = uz;
+    speed[j] = std::sqrt(ux * ux + uy * uy + uz * uz);
+    const double gx = std::max(std::max(lx - x[j], 0.0), x[j] - hx);
+    const double gy = std::max(std::max(ly - y[j], 0.0), y[j] - hy);
+    const double gz = std::max(std::max(lz - z[j], 0.0), z[j] - hz);
+    out2[j] = gx * gx + gy * gy + gz * gz;
+  }
+}
+
+}  // namespace
 
 void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
   // per UAV: the velocity over the step just flown, its unit vector (stored
   // at the UAV's slot, for the pair sweep), the distance outside the arena;
-  // the previous positions move on
+  // the previous positions move on. Chunk by chunk: the arithmetic first, in
+  // two branch-free loops over contiguous arrays that vectorise (square
+  // roots and divisions two at a time; a loop with a comparison and a
+  // division in it would not), then, in id order, the sums and the scattered
+  // stores: the same operations on the same values as one UAV at a time, so
+  // the same bits.
   const auto n = static_cast<std::size_t>(world_.count);
   const double inv_dt = 1.0 / world_.def.sim.dt;
+  const double still = params_.still_mps;
   const std::size_t begin = block * kSwarmBlock;
   const std::size_t end = std::min(n, begin + kSwarmBlock);
+  constexpr std::size_t kChunk = 128;
+  double ux[kChunk], uy[kChunk], uz[kChunk];  // the velocity, then its unit vector
+  double speed[kChunk];
+  double out2[kChunk];  // the squared distance outside the arena (0 inside)
   BlockSums sums;
-  for (std::size_t i = begin; i < end; ++i) {
-    const auto k = static_cast<std::size_t>(slot_[i]);
-    const double x = state.x[i], y = state.y[i], z = state.z[i];
-    const double vx = (x - prev_x_[i]) * inv_dt;
-    const double vy = (y - prev_y_[i]) * inv_dt;
-    const double vz = (z - prev_z_[i]) * inv_dt;
-    prev_x_[i] = x;
-    prev_y_[i] = y;
-    prev_z_[i] = z;
-    float hx = 0.0f, hy = 0.0f, hz = 0.0f;
-    const bool flying = !state.failed[i];
-    if (flying) {
-      const double speed = std::sqrt(vx * vx + vy * vy + vz * vz);
-      if (speed > params_.still_mps) {
-        hx = static_cast<float>(vx / speed);
-        hy = static_cast<float>(vy / speed);
-        hz = static_cast<float>(vz / speed);
-      }
-      sums.speed += speed;
-      sums.wall += DistanceOutside(params_.inside, {x, y, z});
-      ++sums.flying;
+  for (std::size_t c0 = begin; c0 < end; c0 += kChunk) {
+    const std::size_t c = std::min(kChunk, end - c0);
+    Velocities(state.x.data() + c0, state.y.data() + c0, state.z.data() + c0, prev_x_.data() + c0,
+               prev_y_.data() + c0, prev_z_.data() + c0, ux, uy, uz, speed, out2, c, inv_dt, params_.inside);
+    for (std::size_t j = 0; j < c; ++j) {
+      const double d = speed[j] > still ? speed[j] : 1.0;  // (a still UAV's quotients are not kept)
+      ux[j] /= d;
+      uy[j] /= d;
+      uz[j] /= d;
     }
-    heading_[k] = {hx, hy, hz, flying ? 1u : 0u};
+    // a still UAV has no heading (an axis a loop: so it vectorises)
+    for (double* u : {ux, uy, uz}) {
+      for (std::size_t j = 0; j < c; ++j) u[j] = speed[j] > still ? u[j] : 0.0;
+    }
+    for (std::size_t j = 0; j < c; ++j) {
+      const std::size_t i = c0 + j;
+      const auto k = static_cast<std::size_t>(slot_[i]);
+      if (state.failed[i]) {
+        heading_[k] = {0.0f, 0.0f, 0.0f, 0u};
+        continue;
+      }
+      sums.speed += speed[j];
+      if (out2[j] > 0.0) sums.wall += std::sqrt(out2[j]);  // (outside: rare)
+      ++sums.flying;
+      heading_[k] = {static_cast<float>(ux[j]), static_cast<float>(uy[j]), static_cast<float>(uz[j]), 1u};
+    }
   }
   blocks_[block] = sums;
 }
@@ -478,42 +522,51 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
   out.contacts += contacts;
 }
 
-void SwarmMetrics::ListedPairs(const SwarmState& /*state*/, const UavGrid& grid, StripeSums& out) {
+void SwarmMetrics::ListedPairs(const SwarmState& state, const UavGrid& grid, StripeSums& out) {
   // the pair sweep's work from the pairs the contact sweep listed (one
   // thread, every pair within the range once, in the cell order of Sweep: each
   // UAV's sums grow in the same order, so the same bits): flying ones only
-  const auto n = static_cast<std::size_t>(world_.count);
   const Heading* h = heading_.data();
   double* align = align_.data();
   std::int32_t* links = links_.data();
   std::int32_t* parent = parent_.data();
-  std::fill(align, align + n, 0.0);
-  std::fill(links, links + n, 0);
-  std::int32_t* size = size_.data();
-  std::fill(size, size + n, 1);
+  std::int32_t* size = size_.data();  // (align, links and size start from 0, 0, 1: Slots)
   std::int64_t contacts = 0;
   const UavGrid::SweepThread& sweep = grid.sweep(0);
-  for (std::size_t q = 0; q < sweep.neighbour_count; ++q) {
-    const std::uint64_t p = sweep.neighbours[q];
+  const std::uint64_t* pairs = sweep.neighbours.data();
+  const std::size_t count = sweep.neighbour_count;
+  // Branch-free where the branches would follow no pattern (the union-find
+  // forest is shallow: two hops almost always reach the root; a union of
+  // a root with itself is a no-op): the mispredictions, not the arithmetic,
+  // would cost the most here.
+  auto find = [parent](std::int32_t v) {
+    v = parent[parent[v]];
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];  // (deeper: halve the path)
+    return v;
+  };
+  for (std::size_t q = 0; q < count; ++q) {
+    const std::uint64_t p = pairs[q];
     const auto k = static_cast<std::int32_t>(p >> 32);
-    const auto m = static_cast<std::int32_t>(p & 0x7fffffffu);
+    const auto m = static_cast<std::int32_t>(p & 0xffffffffu);
     if (!(h[k].live & h[m].live)) continue;
-    const double hx = h[k].x, hy = h[k].y, hz = h[k].z;
-    const double dot =
-        hx * static_cast<double>(h[m].x) + hy * static_cast<double>(h[m].y) + hz * static_cast<double>(h[m].z);
+    const double dot = static_cast<double>(h[k].x) * static_cast<double>(h[m].x) +
+                       static_cast<double>(h[k].y) * static_cast<double>(h[m].y) +
+                       static_cast<double>(h[k].z) * static_cast<double>(h[m].z);
     align[k] += dot;
     align[m] += dot;
     ++links[k];
     ++links[m];
-    contacts += static_cast<std::int64_t>(p >> 31 & 1u);  // (flagged by the sweep: closer than contact_m)
-    std::int32_t a = k, b = m;
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    while (parent[b] != b) b = parent[b] = parent[parent[b]];
-    if (a != b) {
-      const std::int32_t lo = std::min(a, b), hi = std::max(a, b);
-      parent[hi] = lo;
-      size[lo] += size[hi];
-    }
+    const std::int32_t a = find(k);
+    const std::int32_t b = find(m);
+    // the larger root under the smaller (a root is its component's least slot)
+    const std::int32_t lo = std::min(a, b), hi = std::max(a, b);
+    size[lo] += a != b ? size[hi] : 0;
+    parent[hi] = lo;
+  }
+  // the pairs in contact, of flying UAVs: the sweep's (the same distance, contact_m)
+  const auto n = static_cast<std::uint64_t>(world_.count);
+  for (const std::uint64_t key : sweep.touching) {
+    contacts += (state.failed[key / n] | state.failed[key % n]) == 0 ? 1 : 0;
   }
   out.contacts += contacts;
 }
@@ -524,18 +577,28 @@ void SwarmMetrics::Reduce(const SwarmState& state, std::size_t block) {
   const auto n = static_cast<std::size_t>(world_.count);
   const std::size_t begin = block * kSwarmBlock;
   const std::size_t end = std::min(n, begin + kSwarmBlock);
-  BlockSums& sums = blocks_[block];
+  // (in registers: the stores below could alias the block's sums in memory)
+  double order = 0.0, corr = 0.0;
+  std::int64_t neighbour_links = 0;
+  std::int32_t lonely = 0;
   for (std::size_t i = begin; i < end; ++i) {
     if (state.failed[i]) continue;
     const auto k = static_cast<std::size_t>(slot_[i]);
     const std::int32_t links = links_[k];
     links_[k] = 0;  // (now the component sizes, counted from 0)
     const double align = align_[k];
-    sums.order += links > 0 ? align / links : 1.0;  // a UAV without neighbours counts 1 (SwarmLab)
-    sums.corr += align;
-    sums.neighbour_links += links;
-    if (links == 0) ++sums.lonely;
+    // branch-free (lonely UAVs follow no pattern); a UAV without neighbours counts 1 (SwarmLab)
+    const double mean = align / static_cast<double>(std::max(links, 1));
+    order += links > 0 ? mean : 1.0;
+    corr += align;
+    neighbour_links += links;
+    lonely += links == 0 ? 1 : 0;
   }
+  BlockSums& sums = blocks_[block];
+  sums.order = order;
+  sums.corr = corr;
+  sums.neighbour_links = neighbour_links;
+  sums.lonely = lonely;
 }
 
 double SwarmMetrics::Connectivity(const SwarmState& state, const UavGrid& grid, std::int32_t flying) {
@@ -613,11 +676,15 @@ void SwarmMetrics::Observe(ThreadPool& pool, const SwarmState& state, const UavG
     }
     size = counted;
   }
+  // (branch-free: which slots are roots follows no pattern)
+  smallest = std::numeric_limits<std::int32_t>::max();
   for (std::size_t k = 0; k < n; ++k) {
-    if (!heading_[k].live || parent_[k] != static_cast<std::int32_t>(k)) continue;
-    ++components;
-    smallest = components == 1 ? size[k] : std::min(smallest, size[k]);
+    const auto root = static_cast<std::int32_t>((heading_[k].live != 0) & (parent_[k] == static_cast<std::int32_t>(k)));
+    const std::int32_t mask = -root;  // all ones at a root
+    components += root;
+    smallest = std::min(smallest, (size[k] & mask) | (std::numeric_limits<std::int32_t>::max() & ~mask));
   }
+  if (components == 0) smallest = 0;
 
   // the per-step values; the cases a formula leaves undefined (no pair, one
   // UAV, none flying) as docs/metrics.md says

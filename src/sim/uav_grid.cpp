@@ -16,7 +16,6 @@ constexpr std::int64_t kMinUavCells = 1024;
 constexpr std::int64_t kUavCellsPerUav = 2;
 constexpr std::int64_t kBoxRefresh = 16;
 // a listed neighbour pair in contact (slots are under 2^31)
-constexpr std::uint32_t kListedContact = 0x80000000u;
 
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point from, Clock::time_point to) { return std::chrono::duration<double>(to - from).count(); }
@@ -144,7 +143,6 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
   // cell order), and only when every pair within the range is in adjacent cells
   const bool list = !parallel && list_range_ > 0.0 && list_range_ * (1.0 + 1e-9) < cell_m_;
   const double list2 = list ? list_range_ * list_range_ : -1.0;
-  const double list_contact2 = list_contact_ * list_contact_;
   listed_ = list;
   for (SweepThread& s : sweep_) {
     s.neighbour_count = 0;
@@ -202,9 +200,7 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
       const double px = xs[at];
       const double py = ys[at];
       const double pz = zs[at];
-      const auto room = listed + static_cast<std::size_t>(to - from);
-      if (room > s.neighbours.size()) s.neighbours.resize(std::max(room, 2 * s.neighbours.size()));
-      std::uint64_t* out = s.neighbours.data();
+      std::uint64_t* out = s.neighbours.data();  // (room made for the cell's candidates)
       const std::uint64_t first = static_cast<std::uint64_t>(at) << 32;
       for (std::int32_t k = from; k < to; ++k) {
         const double ex = xs[k] - px;
@@ -212,7 +208,7 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
         const double ez = zs[k] - pz;
         const double d2 = ex * ex + ey * ey + ez * ez;
         min_sep2 = std::min(min_sep2, d2);
-        out[listed] = first | static_cast<std::uint32_t>(k) | (d2 < list_contact2 ? kListedContact : 0u);
+        out[listed] = first | static_cast<std::uint32_t>(k);
         listed += d2 <= list2 ? 1 : 0;
         if (d2 <= hit2) pair(at, k, d2);
       }
@@ -247,6 +243,11 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
           for (std::int32_t yy = std::max(y - 1, 0); yy <= std::min(y + 1, dy - 1); ++yy) add_row(z + 1, yy);
         }
         if (list) {
+          // room for every candidate pair of the cell's UAVs, once a cell
+          auto candidates = static_cast<std::size_t>(b - a);
+          for (int r = 0; r < runs; ++r) candidates += static_cast<std::size_t>(run_to[r] - run_from[r]);
+          const std::size_t room = listed + static_cast<std::size_t>(b - a) * candidates;
+          if (room > s.neighbours.size()) s.neighbours.resize(std::max(room, 2 * s.neighbours.size()));
           for (std::int32_t k = a; k < b; ++k) {
             visit_list(k, k + 1, b);
             for (int r = 0; r < runs; ++r) visit_list(k, run_from[r], run_to[r]);

@@ -34,12 +34,9 @@ class UavGrid {
   // With a range > 0 narrower than the cells, a one-thread sweep also lists
   // every pair within it (the swarm metrics' neighbour pairs: sweep(0).neighbours,
   // the first sweep(0).neighbour_count;
-  // listed() true); 0: no list.
-  // Each listed pair is flagged (bit 31) when its centres are closer than `contact`.
-  void ListNeighbours(double range, double contact) {
-    list_range_ = range;
-    list_contact_ = contact;
-  }
+  // listed() true); 0: no list. (The pairs in contact among them are those
+  // of sweep(0).touching.)
+  void ListNeighbours(double range) { list_range_ = range; }
   bool listed() const { return listed_; }
 
   // Calls fn(j) for every UAV j != i whose centre is within `radius` of UAV i
@@ -50,7 +47,7 @@ class UavGrid {
   // what one thread's share of the pair sweep found
   struct alignas(64) SweepThread {
     std::vector<std::uint64_t> touching;  // pairs i * count + j (i < j) in contact
-    // pairs of slots (k << 32 | contact << 31 | m, k < m) within the listed
+    // pairs of slots (k << 32 | m, k < m) within the listed
     // range, k ascending and then m: the cell order of the sweep; the first
     // neighbour_count
     std::vector<std::uint64_t> neighbours;
@@ -77,7 +74,6 @@ class UavGrid {
   GridFrame frame_;
   double cell_m_ = 1.0;                   // m, at least uav_cell_m
   double list_range_ = 0.0;               // m, the pairs SweepPairs lists (0: none)
-  double list_contact_ = 0.0;             // m, closer than this a listed pair is flagged
   bool listed_ = false;                   // the last sweep listed them
   std::int64_t budget_ = 0;               // most cells
   Vec3 swarm_lo_, swarm_hi_;              // m, bounding box of the positions

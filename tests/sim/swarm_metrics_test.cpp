@@ -64,7 +64,7 @@ SwarmFigures Measure(const World& world, const std::vector<Uav>& uavs, int threa
   grid.Build(state, 0);
   if (listed) {
     SensingHints hints(uavs.size());
-    grid.ListNeighbours(SwarmMetricParamsOf(world).neighbour_range_m, SwarmMetricParamsOf(world).contact_m);
+    grid.ListNeighbours(SwarmMetricParamsOf(world).neighbour_range_m);
     grid.SweepPairs(pool, state, hints);
     EXPECT_TRUE(grid.listed());
   }
