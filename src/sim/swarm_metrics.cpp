@@ -11,6 +11,15 @@
 #include "triflock/core/types.hpp"
 #include "triflock/sim/random.hpp"
 
+// The arithmetic loops of the headings also in an AVX2 build, chosen at run
+// time where the processor has it (four doubles a vector instead of two; the
+// same IEEE operations, no fused multiply-add, so the same bits)
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__gnu_linux__)
+#define TRIFLOCK_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define TRIFLOCK_SIMD_CLONES
+#endif
+
 namespace triflock::sim {
 
 namespace {
@@ -250,7 +259,7 @@ namespace {
 // their speeds, the squared distances of their positions outside `inside`
 // (0 within), and before moves on to now: one branch-free loop over
 // contiguous arrays, restrict so that it vectorises unversioned
-void Velocities(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+TRIFLOCK_SIMD_CLONES void Velocities(const double* __restrict x, const double* __restrict y, const double* __restrict z,
                 double* __restrict bx, double* __restrict by, double* __restrict bz, double* __restrict vx,
                 double* __restrict vy, double* __restrict vz, double* __restrict speed, double* __restrict out2,
                 std::size_t c, double inv_dt, const Box& inside) {
@@ -271,6 +280,21 @@ void Velocities(const double* __restrict x, const double* __restrict y, const do
     const double gy = std::max(std::max(ly - y[j], 0.0), y[j] - hy);
     const double gz = std::max(std::max(lz - z[j], 0.0), z[j] - hz);
     out2[j] = gx * gx + gy * gy + gz * gz;
+  }
+}
+
+// the velocities v of c UAVs divided by their speeds: unit vectors, 0 where
+// a UAV is slower than `still` (branch-free, a loop an axis: so they vectorise)
+TRIFLOCK_SIMD_CLONES void UnitVectors(const double* __restrict speed, double* __restrict vx, double* __restrict vy,
+                                      double* __restrict vz, std::size_t c, double still) {
+  for (std::size_t j = 0; j < c; ++j) {
+    const double d = speed[j] > still ? speed[j] : 1.0;  // (a still UAV's quotients are not kept)
+    vx[j] /= d;
+    vy[j] /= d;
+    vz[j] /= d;
+  }
+  for (double* v : {vx, vy, vz}) {
+    for (std::size_t j = 0; j < c; ++j) v[j] = speed[j] > still ? v[j] : 0.0;
   }
 }
 
@@ -299,16 +323,7 @@ void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
     const std::size_t c = std::min(kChunk, end - c0);
     Velocities(state.x.data() + c0, state.y.data() + c0, state.z.data() + c0, prev_x_.data() + c0,
                prev_y_.data() + c0, prev_z_.data() + c0, ux, uy, uz, speed, out2, c, inv_dt, params_.inside);
-    for (std::size_t j = 0; j < c; ++j) {
-      const double d = speed[j] > still ? speed[j] : 1.0;  // (a still UAV's quotients are not kept)
-      ux[j] /= d;
-      uy[j] /= d;
-      uz[j] /= d;
-    }
-    // a still UAV has no heading (an axis a loop: so it vectorises)
-    for (double* u : {ux, uy, uz}) {
-      for (std::size_t j = 0; j < c; ++j) u[j] = speed[j] > still ? u[j] : 0.0;
-    }
+    UnitVectors(speed, ux, uy, uz, c, still);
     for (std::size_t j = 0; j < c; ++j) {
       const std::size_t i = c0 + j;
       const auto k = static_cast<std::size_t>(slot_[i]);
