@@ -35,11 +35,22 @@ constexpr double kCollisionTolerance = 3e-5;  // a_tol (the paper's)
 
 using Clock = std::chrono::steady_clock;
 
+// one field of the per-slot records read as an array (slot k's parent, ...)
+using Slot = SwarmMetrics::Slot;
+template <class T, T Slot::*kField>
+struct FieldOf {
+  Slot* slots;
+  T& operator[](std::ptrdiff_t k) const { return slots[k].*kField; }
+};
+using Parents = FieldOf<std::int32_t, &Slot::parent>;
+using Aligns = FieldOf<double, &Slot::align>;
+using Links = FieldOf<std::int32_t, &Slot::links>;
+
 // The union-find forest, shared by the threads: a root is linked under the
 // smaller of two roots, so parent[k] <= k and any ancestor a racing path
 // halving stores is a valid one; the partition (and so every count) is the
 // same whichever thread links first.
-std::int32_t FindRoot(std::int32_t* parent, std::int32_t k) {
+std::int32_t FindRoot(Parents parent, std::int32_t k) {
   for (;;) {
     const std::int32_t p = std::atomic_ref<std::int32_t>(parent[k]).load(std::memory_order_relaxed);
     if (p == k) return k;
@@ -49,7 +60,7 @@ std::int32_t FindRoot(std::int32_t* parent, std::int32_t k) {
   }
 }
 
-void Unite(std::int32_t* parent, std::int32_t a, std::int32_t b) {
+void Unite(Parents parent, std::int32_t a, std::int32_t b) {
   for (;;) {
     a = FindRoot(parent, a);
     b = FindRoot(parent, b);
@@ -220,10 +231,7 @@ SwarmMetrics::SwarmMetrics(const World& world) : world_(world), params_(SwarmMet
     prev_z_[i] = s.z;
   }
   slot_.assign(n, 0);
-  heading_.assign(n, Heading{0.0f, 0.0f, 0.0f, 0});
-  links_.assign(n, 0);
-  align_.assign(n, 0.0);
-  parent_.resize(n);
+  slots_.assign(n, Slot{0.0f, 0.0f, 0.0f, 0u, 0.0, 0, 0});
   size_.assign(n, 1);
   blocks_.resize((n + kSwarmBlock - 1) / kSwarmBlock);
 }
@@ -239,16 +247,14 @@ void SwarmMetrics::Slots(const UavGrid& grid, std::size_t first, std::size_t las
   // component of one, with no neighbour yet
   const std::int32_t* ids = grid.ids();
   std::int32_t* slot = slot_.data();
-  std::int32_t* parent = parent_.data();
-  double* align = align_.data();
-  std::int32_t* links = links_.data();
+  Slot* slots = slots_.data();
   std::int32_t* size = size_.data();
   for (std::size_t k = first; k < last; ++k) {
     slot[static_cast<std::size_t>(ids[k])] = static_cast<std::int32_t>(k);
-    parent[k] = static_cast<std::int32_t>(k);  // the union-find's leaves
+    slots[k].parent = static_cast<std::int32_t>(k);  // the union-find's leaves
     // the pair sweep's sums from nothing
-    align[k] = 0.0;
-    links[k] = 0;
+    slots[k].align = 0.0;
+    slots[k].links = 0;
     size[k] = 1;
   }
 }
@@ -327,14 +333,19 @@ void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
     for (std::size_t j = 0; j < c; ++j) {
       const std::size_t i = c0 + j;
       const auto k = static_cast<std::size_t>(slot_[i]);
+      Slot& to = slots_[k];
       if (state.failed[i]) {
-        heading_[k] = {0.0f, 0.0f, 0.0f, 0u};
+        to.x = to.y = to.z = 0.0f;
+        to.live = 0u;
         continue;
       }
       sums.speed += speed[j];
       if (out2[j] > 0.0) sums.wall += std::sqrt(out2[j]);  // (outside: rare)
       ++sums.flying;
-      heading_[k] = {static_cast<float>(ux[j]), static_cast<float>(uy[j]), static_cast<float>(uz[j]), 1u};
+      to.x = static_cast<float>(ux[j]);
+      to.y = static_cast<float>(uy[j]);
+      to.z = static_cast<float>(uz[j]);
+      to.live = 1u;
     }
   }
   blocks_[block] = sums;
@@ -379,17 +390,19 @@ void SwarmMetrics::Sweep(const SwarmState& state, const UavGrid& grid, std::int6
   const double* xs = state.next_x.data();
   const double* ys = state.next_y.data();
   const double* zs = state.next_z.data();
-  const Heading* h = heading_.data();
-  double* align = align_.data();
-  std::int32_t* links = links_.data();
-  std::int32_t* parent = parent_.data();
+  const Slot* h = slots_.data();
+  const Aligns align{slots_.data()};
+  const Links links{slots_.data()};
+  const Parents parent{slots_.data()};
   const double r2 = params_.neighbour_range_m * params_.neighbour_range_m;
   const double contact2 = params_.contact_m * params_.contact_m;
   const auto sdx = static_cast<std::size_t>(dx);
   const std::int32_t own_from = start[static_cast<std::size_t>(first_row) * sdx];
   const std::int32_t own_to = start[static_cast<std::size_t>(last_row) * sdx];
-  std::fill(align + own_from, align + own_to, 0.0);
-  std::fill(links + own_from, links + own_to, 0);
+  for (std::int32_t k = own_from; k < own_to; ++k) {
+    align[k] = 0.0;
+    links[k] = 0;
+  }
   std::int64_t contacts = 0;
 
   // calls run(from, to, row) for each run of slots in the cells ahead of
@@ -541,10 +554,10 @@ void SwarmMetrics::ListedPairs(const SwarmState& state, const UavGrid& grid, Str
   // the pair sweep's work from the pairs the contact sweep listed (one
   // thread, every pair within the range once, in the cell order of Sweep: each
   // UAV's sums grow in the same order, so the same bits): flying ones only
-  const Heading* h = heading_.data();
-  double* align = align_.data();
-  std::int32_t* links = links_.data();
-  std::int32_t* parent = parent_.data();
+  const Slot* h = slots_.data();
+  const Aligns align{slots_.data()};
+  const Links links{slots_.data()};
+  const Parents parent{slots_.data()};
   std::int32_t* size = size_.data();  // (align, links and size start from 0, 0, 1: Slots)
   std::int64_t contacts = 0;
   const UavGrid::SweepThread& sweep = grid.sweep(0);
@@ -599,9 +612,8 @@ void SwarmMetrics::Reduce(const SwarmState& state, std::size_t block) {
   for (std::size_t i = begin; i < end; ++i) {
     if (state.failed[i]) continue;
     const auto k = static_cast<std::size_t>(slot_[i]);
-    const std::int32_t links = links_[k];
-    links_[k] = 0;  // (now the component sizes, counted from 0)
-    const double align = align_[k];
+    const std::int32_t links = slots_[k].links;
+    const double align = slots_[k].align;
     // branch-free (lonely UAVs follow no pattern); a UAV without neighbours counts 1 (SwarmLab)
     const double mean = align / static_cast<double>(std::max(links, 1));
     order += links > 0 ? mean : 1.0;
@@ -679,22 +691,23 @@ void SwarmMetrics::Observe(ThreadPool& pool, const SwarmState& state, const UavG
   std::int64_t contacts = 0;
   for (const StripeSums& s : stripes_) contacts += s.contacts;
   // components and their sizes, over slots: from the sizes the listed pairs'
-  // unions kept (a pass over the roots), or by a find a UAV (serial), links_
-  // (read) then counting each root's component
+  // unions kept (a pass over the roots), or by a find a UAV (serial),
+  // counting each root's component
   std::int32_t components = 0;
   std::int32_t smallest = 0;
-  const std::int32_t* size = size_.data();
+  std::int32_t* size = size_.data();
+  const Parents parent{slots_.data()};
   if (!grid.listed()) {
-    std::int32_t* counted = links_.data();  // (zeroed at every flying UAV's slot by Reduce)
+    std::fill(size, size + n, 0);
     for (std::size_t k = 0; k < n; ++k) {
-      if (heading_[k].live) ++counted[static_cast<std::size_t>(FindRoot(parent_.data(), static_cast<std::int32_t>(k)))];
+      if (slots_[k].live) ++size[static_cast<std::size_t>(FindRoot(parent, static_cast<std::int32_t>(k)))];
     }
-    size = counted;
   }
   // (branch-free: which slots are roots follows no pattern)
   smallest = std::numeric_limits<std::int32_t>::max();
   for (std::size_t k = 0; k < n; ++k) {
-    const auto root = static_cast<std::int32_t>((heading_[k].live != 0) & (parent_[k] == static_cast<std::int32_t>(k)));
+    const auto root =
+        static_cast<std::int32_t>((slots_[k].live != 0) & (slots_[k].parent == static_cast<std::int32_t>(k)));
     const std::int32_t mask = -root;  // all ones at a root
     components += root;
     smallest = std::min(smallest, (size[k] & mask) | (std::numeric_limits<std::int32_t>::max() & ~mask));

@@ -108,16 +108,21 @@ class SwarmMetrics {
   SwarmMetricParams params_;
   std::vector<double> prev_x_, prev_y_, prev_z_;  // m, per UAV: the positions of the last step
   std::vector<std::int32_t> slot_;                // per UAV: its slot in the grid's cell order
-  // per slot (the grid's cell order, so that a run of cells is a run of memory):
-  struct Heading {
-    float x, y, z;       // unit velocity over the last step (0: still or failed)
-    std::uint32_t live;  // 1: flying
+  // per slot (the grid's cell order, so that a run of cells is a run of
+  // memory), all that a pair of neighbours reads and writes at each end in one
+  // 32-byte record (one cache line for both halves of a pair's work, not five)
+ public:
+  struct alignas(32) Slot {
+    float x, y, z;        // unit velocity over the last step (0: still or failed)
+    std::uint32_t live;   // 1: flying
+    double align;         // Σ_j v̂_i · v̂_j over the neighbours, in slot order
+    std::int32_t links;   // neighbours; then (the metrics' own sweep) 0
+    std::int32_t parent;  // union-find forest of the neighbour graph (root: the least slot)
   };
-  std::vector<Heading> heading_;                  // (one 16-byte load a neighbour)
-  std::vector<std::int32_t> links_;               // neighbours; then, per root, the component's size
-  std::vector<double> align_;                     // Σ_j v̂_i · v̂_j over the neighbours, in slot order
-  std::vector<std::int32_t> parent_;              // union-find forest of the neighbour graph (root: the least slot)
-  std::vector<std::int32_t> size_;                // listed pairs: per root, its component's size
+
+ private:
+  std::vector<Slot> slots_;
+  std::vector<std::int32_t> size_;                // per root, its component's size
   std::vector<BlockSums> blocks_;
   std::vector<StripeSums> stripes_;               // one per thread
   // λ2 of the last estimate, held between estimates while the graph stays connected
