@@ -243,20 +243,11 @@ void SwarmMetrics::SetPrevious(const SwarmState& state) {
 }
 
 void SwarmMetrics::Slots(const UavGrid& grid, std::size_t first, std::size_t last) {
-  // each UAV's slot in the grid's cell order; every slot its own root, of a
-  // component of one, with no neighbour yet
+  // each UAV's slot in the grid's cell order (the headings pass then writes
+  // each slot's record whole)
   const std::int32_t* ids = grid.ids();
   std::int32_t* slot = slot_.data();
-  Slot* slots = slots_.data();
-  std::int32_t* size = size_.data();
-  for (std::size_t k = first; k < last; ++k) {
-    slot[static_cast<std::size_t>(ids[k])] = static_cast<std::int32_t>(k);
-    slots[k].parent = static_cast<std::int32_t>(k);  // the union-find's leaves
-    // the pair sweep's sums from nothing
-    slots[k].align = 0.0;
-    slots[k].links = 0;
-    size[k] = 1;
-  }
+  for (std::size_t k = first; k < last; ++k) slot[static_cast<std::size_t>(ids[k])] = static_cast<std::int32_t>(k);
 }
 
 namespace {
@@ -333,19 +324,18 @@ void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
     for (std::size_t j = 0; j < c; ++j) {
       const std::size_t i = c0 + j;
       const auto k = static_cast<std::size_t>(slot_[i]);
-      Slot& to = slots_[k];
+      // the record whole: the heading, and every slot its own root, of a
+      // component of one, with no neighbour yet
+      size_[k] = 1;
       if (state.failed[i]) {
-        to.x = to.y = to.z = 0.0f;
-        to.live = 0u;
+        slots_[k] = {0.0f, 0.0f, 0.0f, 0u, 0.0, 0, static_cast<std::int32_t>(k)};
         continue;
       }
       sums.speed += speed[j];
       if (out2[j] > 0.0) sums.wall += std::sqrt(out2[j]);  // (outside: rare)
       ++sums.flying;
-      to.x = static_cast<float>(ux[j]);
-      to.y = static_cast<float>(uy[j]);
-      to.z = static_cast<float>(uz[j]);
-      to.live = 1u;
+      slots_[k] = {static_cast<float>(ux[j]), static_cast<float>(uy[j]), static_cast<float>(uz[j]), 1u, 0.0, 0,
+                   static_cast<std::int32_t>(k)};
     }
   }
   blocks_[block] = sums;
