@@ -30,11 +30,14 @@ endif()
 option(TRIFLOCK_PORT_LTO "link-time optimisation" OFF)
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${TRIFLOCK_PORT_LTO})
 # ... and, built for size so, no interprocedural constant propagation or argument splitting (their
-# clones of the core's rules cost more flash than they save) and no loop-header copying: about 400
-# bytes of the flight path's flash (docs/firmware.md, "Sizes"; without link-time optimisation they
-# save nothing there). Given to the link too, where link-time optimisation compiles.
+# clones of the core's rules cost more flash than they save), no loop-header copying, no hoisting
+# of loop invariants or common code and no value-range or dominator-based jump threading (each
+# duplicates code to save a few cycles): about 600 bytes of the flight path's flash
+# (docs/firmware.md, "Sizes"; without link-time optimisation they save nothing there). Given to
+# the link too, where link-time optimisation compiles.
 if(TRIFLOCK_PORT_LTO)
-  set(TRIFLOCK_SIZE_FLAGS -fno-ipa-cp -fno-ipa-sra -fno-tree-ch)
+  set(TRIFLOCK_SIZE_FLAGS -fno-ipa-cp -fno-ipa-sra -fno-tree-ch -fno-move-loop-invariants -fno-code-hoisting
+                          -fno-tree-vrp -fno-tree-dominator-opts)
   add_compile_options("$<$<CONFIG:MinSizeRel>:${TRIFLOCK_SIZE_FLAGS}>")
   add_link_options("$<$<CONFIG:MinSizeRel>:${TRIFLOCK_SIZE_FLAGS}>")
 endif()

@@ -188,7 +188,9 @@ void InFlightReflex(const ControllerParams& params, ControllerState* state, cons
 }  // namespace
 
 void ControllerInit(const ControllerParams& params, Vec3 start, ControllerState* state) {
-  *state = ControllerState{};
+  // made in place (an assignment builds a temporary and copies it: a call of
+  // memcpy, 300 bytes of flash on the target, for this one copy)
+  ::new (static_cast<void*>(state)) ControllerState{};
   state->target = start;
   state->origin = start;
   state->hold_z = start.z;

@@ -72,7 +72,7 @@ inline bool ActiveReading(const ControllerParams& params, Real r) {
 }
 
 inline Perception Perceive(const ControllerParams& params, const SensorReadings& sensors) {
-  Perception out{};
+  Perception out;  // (every field set below: no zeroing first, a call of memset on the target)
   for (int d = 0; d < kDirCount; ++d) {
     const Real r = sensors.range_m[d];
     out.active[d] = ActiveReading(params, r);
