@@ -299,13 +299,13 @@ TRIFLOCK_SIMD_CLONES void UnitVectors(const double* __restrict speed, double* __
 
 void SwarmMetrics::Headings(const SwarmState& state, std::size_t block) {
   // per UAV: the velocity over the step just flown, its unit vector (stored
-  // at the UAV's slot, for the pair sweep), the distance outside the arena;
-  // the previous positions move on. Chunk by chunk: the arithmetic first, in
-  // two branch-free loops over contiguous arrays that vectorise (square
-  // roots and divisions two at a time; a loop with a comparison and a
-  // division in it would not), then, in id order, the sums and the scattered
-  // stores: the same operations on the same values as one UAV at a time, so
-  // the same bits.
+  // in the record at the UAV's slot, for the pair sweep), the distance
+  // outside the arena; the previous positions move on. Chunk by chunk: the
+  // arithmetic first, in branch-free loops over contiguous arrays that
+  // vectorise (Velocities, UnitVectors: square roots and divisions two or
+  // four at a time; a loop with a comparison and a division in it would
+  // not), then, in id order, the sums and the scattered stores: the same
+  // operations on the same values as one UAV at a time, so the same bits.
   const auto n = static_cast<std::size_t>(world_.count);
   const double inv_dt = 1.0 / world_.def.sim.dt;
   const double still = params_.still_mps;
