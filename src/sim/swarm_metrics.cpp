@@ -595,7 +595,7 @@ void SwarmMetrics::Reduce(const SwarmState& state, std::size_t block) {
   const auto n = static_cast<std::size_t>(world_.count);
   const std::size_t begin = block * kSwarmBlock;
   const std::size_t end = std::min(n, begin + kSwarmBlock);
-  // (in registers: the stores below could alias the block's sums in memory)
+  // (the sums in registers, written to the block once)
   double order = 0.0, corr = 0.0;
   std::int64_t neighbour_links = 0;
   std::int32_t lonely = 0;

@@ -111,12 +111,12 @@ class SwarmMetrics {
   // per slot (the grid's cell order, so that a run of cells is a run of
   // memory), all that a pair of neighbours reads and writes at each end in one
   // 32-byte record (one cache line for both halves of a pair's work, not five)
- public:
+ public:  // (for the field views of swarm_metrics.cpp)
   struct alignas(32) Slot {
     float x, y, z;        // unit velocity over the last step (0: still or failed)
     std::uint32_t live;   // 1: flying
     double align;         // Σ_j v̂_i · v̂_j over the neighbours, in slot order
-    std::int32_t links;   // neighbours; then (the metrics' own sweep) 0
+    std::int32_t links;   // neighbours
     std::int32_t parent;  // union-find forest of the neighbour graph (root: the least slot)
   };
 

@@ -15,7 +15,6 @@ namespace {
 constexpr std::int64_t kMinUavCells = 1024;
 constexpr std::int64_t kUavCellsPerUav = 2;
 constexpr std::int64_t kBoxRefresh = 16;
-// a listed neighbour pair in contact (slots are under 2^31)
 
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point from, Clock::time_point to) { return std::chrono::duration<double>(to - from).count(); }
@@ -243,10 +242,12 @@ void UavGrid::SweepPairs(ThreadPool& pool, const SwarmState& state, SensingHints
           for (std::int32_t yy = std::max(y - 1, 0); yy <= std::min(y + 1, dy - 1); ++yy) add_row(z + 1, yy);
         }
         if (list) {
-          // room for every candidate pair of the cell's UAVs, once a cell
-          auto candidates = static_cast<std::size_t>(b - a);
-          for (int r = 0; r < runs; ++r) candidates += static_cast<std::size_t>(run_to[r] - run_from[r]);
-          const std::size_t room = listed + static_cast<std::size_t>(b - a) * candidates;
+          // room for every candidate pair of the cell's UAVs, once a cell: each
+          // meets the later ones of its cell and every UAV of the runs ahead
+          const auto here = static_cast<std::size_t>(b - a);
+          std::size_t ahead = 0;
+          for (int r = 0; r < runs; ++r) ahead += static_cast<std::size_t>(run_to[r] - run_from[r]);
+          const std::size_t room = listed + here * (here - 1) / 2 + here * ahead;
           if (room > s.neighbours.size()) s.neighbours.resize(std::max(room, 2 * s.neighbours.size()));
           for (std::int32_t k = a; k < b; ++k) {
             visit_list(k, k + 1, b);
