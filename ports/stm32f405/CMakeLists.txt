@@ -47,13 +47,25 @@ set(TRIFLOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-c
 
 # --- the controller core: the same sources and flags as the host's triflock_core (CMakeLists.txt)
 file(GLOB TRIFLOCK_CORE_SOURCES CONFIGURE_DEPENDS ${TRIFLOCK_ROOT}/src/core/*.cpp)
-add_library(triflock_core STATIC ${TRIFLOCK_CORE_SOURCES})
-target_include_directories(triflock_core PUBLIC ${TRIFLOCK_ROOT}/include)
-target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
 set(TRIFLOCK_DECISION_SOURCES ${TRIFLOCK_CORE_SOURCES})
 list(FILTER TRIFLOCK_DECISION_SOURCES EXCLUDE REGEX "/(formation|rules)\\.cpp$")
-set_source_files_properties(${TRIFLOCK_DECISION_SOURCES} PROPERTIES COMPILE_OPTIONS
-                            "-fsingle-precision-constant;-Wdouble-promotion")
+set(TRIFLOCK_SETUP_SOURCES ${TRIFLOCK_CORE_SOURCES})
+list(FILTER TRIFLOCK_SETUP_SOURCES INCLUDE REGEX "/(formation|rules)\\.cpp$")
+# the decision path, in single-precision constants; in Release (the build for time) compiled as
+# one unit, where a function of it with one caller in another file (TRIFLOCK_ONCE,
+# src/core/controller_internal.hpp) is inlined into that caller: about 80 instructions off a
+# follower's decision (docs/onboard.md). (Not in the build for size: 500 bytes more flash.)
+add_library(triflock_decision OBJECT ${TRIFLOCK_DECISION_SOURCES})
+target_include_directories(triflock_decision PUBLIC ${TRIFLOCK_ROOT}/include)
+target_compile_options(triflock_decision PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno
+                       -fsingle-precision-constant -Wdouble-promotion)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_definitions(triflock_decision PRIVATE TRIFLOCK_CORE_ONE_UNIT)
+  set_target_properties(triflock_decision PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+endif()
+add_library(triflock_core STATIC ${TRIFLOCK_SETUP_SOURCES} $<TARGET_OBJECTS:triflock_decision>)
+target_include_directories(triflock_core PUBLIC ${TRIFLOCK_ROOT}/include)
+target_compile_options(triflock_core PRIVATE ${TRIFLOCK_WARNINGS} -fno-exceptions -fno-rtti -fno-math-errno)
 
 # --- the smoke firmware
 add_executable(smoke smoke.cpp smoke_checks.cpp semihosting.cpp startup.S)

@@ -17,6 +17,14 @@
 #include "triflock/core/assert.hpp"
 #include "triflock/core/controller.hpp"
 
+// A function of the decision path with one caller, defined in another file of
+// the core: built as one unit (the target's port), it is inlined into its caller.
+#if defined(TRIFLOCK_CORE_ONE_UNIT)
+#define TRIFLOCK_ONCE [[gnu::always_inline]] inline
+#else
+#define TRIFLOCK_ONCE
+#endif
+
 namespace triflock::core::detail {
 
 inline constexpr Real kHuge = 3e38f;  // no cost yet (float's largest is 3.4e38)
@@ -242,6 +250,7 @@ inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state,
 
 // The search plane's decision for a UAV standing on a lattice coordinate
 // (`cls`: Classify's for the plane, below).
+TRIFLOCK_ONCE
 Decision Plan(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
               Mode cls, Vec3 at, Vec3 goal, bool is_slot);
 
@@ -384,6 +393,7 @@ void TrailRecord(Trail* t, Vec3 p);
 // A follower blocked on the way to its slot retraces the trail: true when the
 // trail decides this decision (*out), false when the slot rules decide
 // (`moves`: the decision's greedy moves toward the slot, Plan's).
+TRIFLOCK_ONCE
 bool TrailStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
                Vec3 at, Vec3 slot, Mode cls, GreedyMoves* moves, Decision* out);
 
@@ -445,7 +455,7 @@ struct InboxNews {
   bool dissolve = false;      // the formation dissolves now
 };
 // Takes the messages from this UAV's leader (input.inbox_count > 0; message.cpp).
-InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, const ControllerInput& input);
+TRIFLOCK_ONCE InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, const ControllerInput& input);
 
 // A UAV that guides followers sends its new coordinate (the team leader before
 // the dissolve; a relay also after it, to its own final slot).

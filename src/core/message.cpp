@@ -59,6 +59,7 @@ bool DecodeMessage(const std::uint8_t* in, std::size_t size, Message* message) {
 
 namespace detail {
 
+TRIFLOCK_ONCE
 InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, const ControllerInput& input) {
   InboxNews news;
   for (std::int32_t i = 0; i < input.inbox_count; ++i) {

@@ -6,6 +6,7 @@
 
 namespace triflock::core::detail {
 
+TRIFLOCK_ONCE
 Decision Plan(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
               Mode cls, Vec3 at, Vec3 goal, bool is_slot) {
   GreedyMoves moves;

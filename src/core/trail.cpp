@@ -137,6 +137,7 @@ void TrailRecord(Trail* t, Vec3 p) {
   t->retraced = false;
 }
 
+TRIFLOCK_ONCE
 bool TrailStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
                Vec3 at, Vec3 slot, Mode cls, GreedyMoves* moves, Decision* out) {
   Trail* t = &params.workspace->trail;
