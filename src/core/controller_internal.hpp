@@ -140,24 +140,32 @@ inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const
   const Real costs[4] = {plane.wa * Abs(ga - (pa + step)) + tb, plane.wa * Abs(ga - (pa + -step)) + tb,
                          ta + plane.wb * Abs(gb - (pb + step)), ta + plane.wb * Abs(gb - (pb + -step))};
   const int first[2] = {2 * plane.a, 2 * plane.b};
-  Real best_free_cost = here - kEps;
-  Real best_any_cost = here - kEps;
+  // a move is better than the best so far when it costs kEps less: the bars are
+  // the best costs less kEps (the best starts at here - kEps)
+  const Real start_bar = (here - kEps) - kEps;
+  Real free_bar = start_bar;
+  Real any_bar = start_bar;
   bool found = false;
-  *any_candidate = false;
+  bool any = false;
+  Dir best_free_dir = Dir::kFront;
+  Dir best_any_dir = Dir::kFront;
   for (int k = 0; k < 4; ++k) {
     const int d = first[k >> 1] + (k & 1);
     const Real cost = costs[k];
-    if (cost < best_any_cost - kEps) {
-      best_any_cost = cost;
-      *best_any = static_cast<Dir>(d);
-      *any_candidate = true;
+    if (cost < any_bar) {
+      any_bar = cost - kEps;
+      best_any_dir = static_cast<Dir>(d);
+      any = true;
     }
-    if (!s.blocked[d] && cost < best_free_cost - kEps) {
-      best_free_cost = cost;
-      *best = static_cast<Dir>(d);
+    if (!s.blocked[d] && cost < free_bar) {
+      free_bar = cost - kEps;
+      best_free_dir = static_cast<Dir>(d);
       found = true;
     }
   }
+  *any_candidate = any;
+  if (any) *best_any = best_any_dir;
+  if (found) *best = best_free_dir;
   return found;
 }
 
