@@ -124,6 +124,7 @@ Real Truncate(Real x) { return Abs(x) < 16777216.0f ? static_cast<Real>(static_c
 // Lays the grid over [lo, hi] with cells of `k` lattice steps, its centres
 // on the UAV's lattice (so it can stand on them); false when it does not fit.
 bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec3 hi, int k) {
+  m.goal_cell = -1;  // (a new grid: the goal's cell is found again)
   const Real c = static_cast<Real>(k) * params.step_m;
   std::uint32_t count = 1;
   for (int a = 0; a < 3; ++a) {
@@ -540,6 +541,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     link.best_m = left_m;
     link.since_best = 0;
     if (link.plan) {  // a new distance field
+      link.plan->goal_cell = -1;
       link.plan->search = kSearchIdle;
       link.plan->search_wide = false;
       link.plan->tier = 0;
@@ -588,7 +590,9 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
   const std::int32_t at_index[3] = {AxisIndex(m, at.x, 0), AxisIndex(m, at.y, 1), AxisIndex(m, at.z, 2)};
   std::int32_t own_xyz[3];
   const auto own = static_cast<std::uint32_t>(CellAt(m, at_index, true, own_xyz));
-  const auto goal_cell = static_cast<std::uint32_t>(CellOf(m, goal, true));
+  // (the goal's cell is found once a grid and goal: its indices are three divisions)
+  if (m.goal_cell < 0) m.goal_cell = CellOf(m, goal, true);
+  const auto goal_cell = static_cast<std::uint32_t>(m.goal_cell);
   MarkReadings(params, m, s, at, at_index, own, own_xyz, goal_cell);
   // two cells nearer the goal than the reactive rules ever came, or in the
   // goal's cell: they fly on (a fine lattice passes gaps a cell closes)

@@ -140,6 +140,7 @@ struct PlanMap {
   std::int32_t search_to = -1;     // the cell the search heads for: the UAV's when it started
   bool search_wide = false;        // breadth-first (no heuristic): after an A* search overflowed its queue
   std::int32_t next = -1;          // the cell flown to (its centre), -1: choose one
+  std::int32_t goal_cell = -1;     // the goal's cell (the nearest one), -1: not known on this grid yet
   std::uint32_t decisions = 0;     // decisions since the map took over
   std::uint8_t search = 0;         // kSearch* (plan_map.cpp)
   std::uint8_t tier = 0;           // 0: suspected cells count as occupied; 1: but beside the UAV; 2: marks and presumed cells; 3: only marks

@@ -223,6 +223,7 @@ void VisitWorkspace(V& v, core::ControllerWorkspace& w) {
   v("map.search_to", m.search_to);
   v("map.search_wide", m.search_wide);
   v("map.next", m.next);
+  v("map.goal_cell", m.goal_cell);
   v("map.decisions", m.decisions);
   v("map.search", m.search);
   v("map.tier", m.tier);
