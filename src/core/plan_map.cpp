@@ -49,61 +49,27 @@ bool Marked(const PlanMap& m, std::uint32_t k) { return (Nibble(m, k) & kMarked)
 
 Real CellM(const PlanMap& m) { return static_cast<Real>(m.cell_m); }
 
-// p's cell index along one axis, unbounded (outside the grid below 0 or from n).
-std::int32_t AxisIndex(const PlanMap& m, Real p, int a) {
-  const Real u = (p - static_cast<Real>(m.origin[a])) / CellM(m);
-  return static_cast<std::int32_t>(u + (u >= 0.0f ? 0.5f : -0.5f));
-}
-
-// A cell by its indices along the axes (AxisIndex's); -1 outside the grid, or
-// with `clamp` the nearest cell instead (*clamped: its indices).
-std::int32_t CellAt(const PlanMap& m, const std::int32_t* index, bool clamp, std::int32_t* clamped = nullptr) {
-  std::int32_t in[3];
+// The cell holding p (-1: outside the grid); `clamp`: the nearest cell instead.
+std::int32_t CellOf(const PlanMap& m, Vec3 p, bool clamp) {
+  std::int32_t index[3];
   for (int a = 0; a < 3; ++a) {
-    std::int32_t i = index[a];
+    const Real u = (p[a] - static_cast<Real>(m.origin[a])) / CellM(m);
+    std::int32_t i = static_cast<std::int32_t>(u + (u >= 0.0f ? 0.5f : -0.5f));
     if (i < 0 || i >= m.n[a]) {
       if (!clamp) return -1;
       i = i < 0 ? 0 : m.n[a] - 1;
     }
-    in[a] = i;
-    if (clamped) clamped[a] = i;
+    index[a] = i;
   }
-  return (in[2] * m.n[1] + in[1]) * m.n[0] + in[0];
-}
-
-// The cell holding p (-1: outside the grid); `clamp`: the nearest cell instead.
-std::int32_t CellOf(const PlanMap& m, Vec3 p, bool clamp) {
-  const std::int32_t index[3] = {AxisIndex(m, p.x, 0), AxisIndex(m, p.y, 1), AxisIndex(m, p.z, 2)};
-  return CellAt(m, index, clamp);
-}
-
-// The centre of the cell with indices xyz.
-Vec3 CentreAt(const PlanMap& m, const std::int32_t* xyz) {
-  return {m.origin[0] + static_cast<Real>(static_cast<std::uint32_t>(xyz[0])) * CellM(m),
-          m.origin[1] + static_cast<Real>(static_cast<std::uint32_t>(xyz[1])) * CellM(m),
-          m.origin[2] + static_cast<Real>(static_cast<std::uint32_t>(xyz[2])) * CellM(m)};
+  return (index[2] * m.n[1] + index[1]) * m.n[0] + index[0];
 }
 
 Vec3 CentreOf(const PlanMap& m, std::uint32_t k) {
-  const std::int32_t xyz[3] = {static_cast<std::int32_t>(k % m.n[0]),
-                               static_cast<std::int32_t>((k / m.n[0]) % m.n[1]),
-                               static_cast<std::int32_t>(k / (std::uint32_t{m.n[0]} * m.n[1]))};
-  return CentreAt(m, xyz);
-}
-
-// The six neighbours of cell k (indices xyz), in the order of Dir (-1: off the grid).
-void NeighboursAt(const PlanMap& m, std::uint32_t k, const std::int32_t* xyz, std::int32_t* out) {
-  const std::uint32_t nx = m.n[0];
-  const std::uint32_t nxy = nx * m.n[1];
-  const auto x = static_cast<std::uint32_t>(xyz[0]);
-  const auto y = static_cast<std::uint32_t>(xyz[1]);
-  const auto z = static_cast<std::uint32_t>(xyz[2]);
-  out[static_cast<int>(Dir::kFront)] = x + 1 < nx ? static_cast<std::int32_t>(k + 1) : -1;
-  out[static_cast<int>(Dir::kBack)] = x > 0 ? static_cast<std::int32_t>(k - 1) : -1;
-  out[static_cast<int>(Dir::kLeft)] = y + 1u < m.n[1] ? static_cast<std::int32_t>(k + nx) : -1;
-  out[static_cast<int>(Dir::kRight)] = y > 0 ? static_cast<std::int32_t>(k - nx) : -1;
-  out[static_cast<int>(Dir::kTop)] = z + 1u < m.n[2] ? static_cast<std::int32_t>(k + nxy) : -1;
-  out[static_cast<int>(Dir::kBottom)] = z > 0 ? static_cast<std::int32_t>(k - nxy) : -1;
+  const std::uint32_t x = k % m.n[0];
+  const std::uint32_t y = (k / m.n[0]) % m.n[1];
+  const std::uint32_t z = k / (std::uint32_t{m.n[0]} * m.n[1]);
+  return {m.origin[0] + static_cast<Real>(x) * CellM(m), m.origin[1] + static_cast<Real>(y) * CellM(m),
+          m.origin[2] + static_cast<Real>(z) * CellM(m)};
 }
 
 // The six neighbours of cell k, in the order of Dir (-1: off the grid). (All
@@ -111,9 +77,16 @@ void NeighboursAt(const PlanMap& m, std::uint32_t k, const std::int32_t* xyz, st
 // most of the six.)
 void Neighbours(const PlanMap& m, std::uint32_t k, std::int32_t* out) {
   const std::uint32_t nx = m.n[0];
-  const std::int32_t xyz[3] = {static_cast<std::int32_t>(k % nx), static_cast<std::int32_t>((k / nx) % m.n[1]),
-                               static_cast<std::int32_t>(k / (nx * m.n[1]))};
-  NeighboursAt(m, k, xyz, out);
+  const std::uint32_t nxy = nx * m.n[1];
+  const std::uint32_t x = k % nx;
+  const std::uint32_t y = (k / nx) % m.n[1];
+  const std::uint32_t z = k / nxy;
+  out[static_cast<int>(Dir::kFront)] = x + 1 < nx ? static_cast<std::int32_t>(k + 1) : -1;
+  out[static_cast<int>(Dir::kBack)] = x > 0 ? static_cast<std::int32_t>(k - 1) : -1;
+  out[static_cast<int>(Dir::kLeft)] = y + 1u < m.n[1] ? static_cast<std::int32_t>(k + nx) : -1;
+  out[static_cast<int>(Dir::kRight)] = y > 0 ? static_cast<std::int32_t>(k - nx) : -1;
+  out[static_cast<int>(Dir::kTop)] = z + 1u < m.n[2] ? static_cast<std::int32_t>(k + nxy) : -1;
+  out[static_cast<int>(Dir::kBottom)] = z > 0 ? static_cast<std::int32_t>(k - nxy) : -1;
 }
 
 // x rounded toward zero. (In 32 bits: a float of magnitude 2^24 or more is
@@ -266,22 +239,20 @@ void Suspect(PlanMap& m, std::uint32_t k) {
 // reaches into the next cell over and would close a gap of two cells. The
 // UAV's own cell, and a neighbour no sensor sees anything toward, are seen
 // free: no longer suspected.
-// (`at_index`: at's AxisIndex on each axis; `own`, `own_xyz`: its cell, clamped, and its indices;
-// a bit already as it is to be is not written again)
-void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& s, Vec3 at,
-                  const std::int32_t* at_index, std::uint32_t own, const std::int32_t* own_xyz, std::uint32_t goal) {
-  if (Nibble(m, own) & kSuspect) ClearBits(m, own, kSuspect);
+void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& s, Vec3 at, std::uint32_t own,
+                  std::uint32_t goal) {
+  ClearBits(m, own, kSuspect);
   SetVisited(m, own, true);
-  const Vec3 centre = CentreAt(m, own_xyz);
+  const Vec3 centre = CentreOf(m, own);
   std::int32_t around[kDirCount];
-  NeighboursAt(m, own, own_xyz, around);
+  Neighbours(m, own, around);
   for (int d = 0; d < kDirCount; ++d) {
     const Dir dir = static_cast<Dir>(d);
     if (!s.active[d]) {
       const std::int32_t j = around[d];
       if (j >= 0) {
-        if (Nibble(m, static_cast<std::uint32_t>(j)) & kSuspect) ClearBits(m, static_cast<std::uint32_t>(j), kSuspect);
-        if (Presumed(m, static_cast<std::uint32_t>(j))) SetPresumed(m, static_cast<std::uint32_t>(j), false);
+        ClearBits(m, static_cast<std::uint32_t>(j), kSuspect);
+        SetPresumed(m, static_cast<std::uint32_t>(j), false);
       }
       continue;
     }
@@ -290,11 +261,7 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
       if (a != AxisOf(dir) && Abs(at[a] - centre[a]) > params.step_m + kEps) centred = false;
     }
     if (!centred) continue;
-    // the cell of at + (reading + half a step) * UnitOf(dir): on the other axes at's
-    std::int32_t index[3] = {at_index[0], at_index[1], at_index[2]};
-    const int axis = AxisOf(dir);
-    index[axis] = AxisIndex(m, at[axis] + (s.reading[d] + 0.5f * params.step_m) * SignOf(dir), axis);
-    std::int32_t k = CellAt(m, index, false);
+    std::int32_t k = CellOf(m, at + (s.reading[d] + 0.5f * params.step_m) * UnitOf(dir), false);
     if (k == static_cast<std::int32_t>(own)) k = around[d];
     if (k < 0 || k == static_cast<std::int32_t>(goal) || Visited(m, static_cast<std::uint32_t>(k))) continue;
     if (!Marked(m, static_cast<std::uint32_t>(k))) {
@@ -468,7 +435,7 @@ SearchResult RunSearch(PlanMap& m, int budget) {
 
 // The neighbour one cell nearer the goal, in the weights' order (the heaviest
 // axis first, as the greedy descent reduces it first): -1 when none is free.
-std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uint32_t own, const std::int32_t* own_xyz) {
+std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uint32_t own) {
   const std::uint8_t lower = static_cast<std::uint8_t>((Label(m, own) + 2u) % 3u);
   // (the probe's suspected cells beside the UAV are free: only marks count)
   const std::uint8_t occupied = m.tier == 0 ? kMarked | kSuspect : kMarked;
@@ -485,7 +452,7 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
     }
   }
   std::int32_t around[kDirCount];
-  NeighboursAt(m, own, own_xyz, around);
+  Neighbours(m, own, around);
   for (int i = 0; i < 6; ++i) {
     const Dir d = DirOf(axes[i / 2], i % 2 == 0);
     const std::int32_t j = around[static_cast<int>(d)];
@@ -587,13 +554,11 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
   }
   PlanMap& m = *link.plan;
   ++m.decisions;
-  const std::int32_t at_index[3] = {AxisIndex(m, at.x, 0), AxisIndex(m, at.y, 1), AxisIndex(m, at.z, 2)};
-  std::int32_t own_xyz[3];
-  const auto own = static_cast<std::uint32_t>(CellAt(m, at_index, true, own_xyz));
+  const auto own = static_cast<std::uint32_t>(CellOf(m, at, true));
   // (the goal's cell is found once a grid and goal: its indices are three divisions)
   if (m.goal_cell < 0) m.goal_cell = CellOf(m, goal, true);
   const auto goal_cell = static_cast<std::uint32_t>(m.goal_cell);
-  MarkReadings(params, m, s, at, at_index, own, own_xyz, goal_cell);
+  MarkReadings(params, m, s, at, own, goal_cell);
   // two cells nearer the goal than the reactive rules ever came, or in the
   // goal's cell: they fly on (a fine lattice passes gaps a cell closes)
   if (own == goal_cell || static_cast<Real>(left_m) < static_cast<Real>(link.best_m) - 2.0f * CellM(m)) {
@@ -607,18 +572,11 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
 
   if (m.search == kSearchReady && Label(m, own) != kUnreached) {
     for (int tries = 0; tries < kDirCount + 1; ++tries) {
-      Vec3 centre;
-      if (m.next >= 0) {
-        centre = CentreOf(m, static_cast<std::uint32_t>(m.next));
-        if (OnCentre(params, at, centre)) m.next = -1;
-      }
-      if (m.next < 0) {
-        m.next = Downhill(params, m, own, own_xyz);
-        if (m.next < 0) break;
-        centre = CentreOf(m, static_cast<std::uint32_t>(m.next));
-      }
+      if (m.next >= 0 && OnCentre(params, at, CentreOf(m, static_cast<std::uint32_t>(m.next)))) m.next = -1;
+      if (m.next < 0) m.next = Downhill(params, m, own);
+      if (m.next < 0) break;
       Dir dir = Dir::kFront;
-      if (MoveToward(params, s, at, centre, &dir)) {
+      if (MoveToward(params, s, at, CentreOf(m, static_cast<std::uint32_t>(m.next)), &dir)) {
         m.held = 0;
         *out = Move(dir, cls);
         return true;

@@ -77,15 +77,10 @@ void Leave(ControllerState* state, Trail* t, Vec3 at) {
 
 }  // namespace
 
-namespace {
-Vec3 PointAt(const Trail& t, const std::int16_t* q) {
-  return {t.anchor[0] + q[0] * kTrailUnitM, t.anchor[1] + q[1] * kTrailUnitM, t.anchor[2] + q[2] * kTrailUnitM};
-}
-}  // namespace
-
 Vec3 TrailPoint(const Trail& t, int k) {
   TRIFLOCK_ASSERT(k >= 0 && k < t.count);
-  return PointAt(t, t.point[Slot(t, k)]);
+  const std::int16_t* q = t.point[Slot(t, k)];
+  return {t.anchor[0] + q[0] * kTrailUnitM, t.anchor[1] + q[1] * kTrailUnitM, t.anchor[2] + q[2] * kTrailUnitM};
 }
 
 void TrailClear(Trail* t) {
@@ -99,18 +94,9 @@ void TrailClear(Trail* t) {
 }
 
 void TrailRecord(Trail* t, Vec3 p) {
-  // A position within kTrailSpacingM of the newest is not recorded: most that a
-  // follower hears are not, so this is tested first, before p is put in units.
-  // (Where the newest lies more than a spacing inside the anchor's reach, so
-  // does p: the test below, after the units, would say the same.)
-  constexpr std::int32_t kInside = 32767 - static_cast<std::int32_t>(kTrailSpacingM / kTrailUnitM) - 2;
-  if (t->count > 0) {
-    const std::int16_t* newest = t->point[Slot(*t, t->count - 1)];
-    if (!Far(newest[0], kInside) && !Far(newest[1], kInside) && !Far(newest[2], kInside) &&
-        Distance2(PointAt(*t, newest), p) < kTrailSpacingM * kTrailSpacingM) {
-      return;
-    }
-  }
+  // a position within kTrailSpacingM of the newest is not recorded: most that a
+  // follower hears are not, so this comes first, before p is put in units
+  if (t->count > 0 && Distance2(TrailPoint(*t, t->count - 1), p) < kTrailSpacingM * kTrailSpacingM) return;
   if (!t->anchored) {
     t->anchor[0] = static_cast<float>(p.x);
     t->anchor[1] = static_cast<float>(p.y);
@@ -126,7 +112,6 @@ void TrailRecord(Trail* t, Vec3 p) {
       return;
     }
   }
-  if (t->count > 0 && Distance2(TrailPoint(*t, t->count - 1), p) < kTrailSpacingM * kTrailSpacingM) return;
   // a loop: the leader came back close to where it was; the path between is cut.
   // (A position more than kLoopReach units from q on an axis is farther than
   // kTrailLoopM: q is p to half a unit, and the positions' rounding is far below
