@@ -71,6 +71,7 @@ struct Perception {
   bool active[kDirCount];
   bool blocked[kDirCount];
   Real reading[kDirCount];
+  unsigned active_mask;  // bit d: active[d] (rules that ask of all six at once)
 };
 
 // A reading is active when it is a number within range (a NaN is not: a
@@ -81,9 +82,11 @@ inline bool ActiveReading(const ControllerParams& params, Real r) {
 
 inline Perception Perceive(const ControllerParams& params, const SensorReadings& sensors) {
   Perception out;  // (every field set below: no zeroing first, a call of memset on the target)
+  out.active_mask = 0;
   for (int d = 0; d < kDirCount; ++d) {
     const Real r = sensors.range_m[d];
     out.active[d] = ActiveReading(params, r);
+    out.active_mask |= static_cast<unsigned>(out.active[d]) << d;
     out.reading[d] = out.active[d] ? r : kNoReading;
     // (a reading at the block distance, to kEps, is not blocked: the clearance's own geometry puts
     // a UAV centred in a gap exactly there, and float rounding must not decide it)
@@ -265,19 +268,11 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
 // ---------------------------------------------------------------- EPBHA
 // Obstacle class of the active sensors in the search plane (docs/algorithm.md §4).
 inline Mode Classify(const Plane& plane, const Perception& s) {
-  int in_plane = 0;
-  bool normal = false;
-  for (int d = 0; d < kDirCount; ++d) {
-    if (!s.active[d]) continue;
-    if (InPlane(plane, static_cast<Dir>(d))) {
-      ++in_plane;
-    } else {
-      normal = true;
-    }
-  }
+  const unsigned normal_dirs = 3u << (2 * plane.n);  // the two directions along the plane's normal
+  const unsigned in_plane = s.active_mask & ~normal_dirs;
   if (in_plane == 0) return Mode::kCruise;  // nothing, or only a floor / ceiling beside the plane
-  if (normal) return Mode::kAvoidHard;
-  if (in_plane >= 2) return Mode::kAvoidMedium;
+  if (s.active_mask & normal_dirs) return Mode::kAvoidHard;
+  if (in_plane & (in_plane - 1)) return Mode::kAvoidMedium;  // two or more
   return Mode::kAvoidEasy;
 }
 
