@@ -106,8 +106,8 @@ echo "firmware: the host flies the same outputs (digest ${host_digest#smoke:   d
 # every shipped scenario's trace (triflock run --trace, docs/onboard.md) replayed on the target: every
 # tick's outputs and state after bit for bit the host's; TIM2 counts the instructions of each
 # decision (-icount shift=0: one count a guest instruction). Twice: the MinSizeRel build above, with
-# the core's assertions on, and a Release build (-O3, assertions off; the decision path compiled as one unit), the one a flight would fly,
-# whose counts are the cost docs/onboard.md quotes
+# the core's assertions on, and a Release build (-O3, assertions off; the decision path compiled as
+# one unit), the one a flight would fly, whose counts are the cost docs/onboard.md quotes
 triflock=${TRIFLOCK:-build/triflock}
 if [ ! -x "$triflock" ]; then
   echo "firmware: $triflock is not built (the README's first command builds it; or set TRIFLOCK)" >&2

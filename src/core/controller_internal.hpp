@@ -71,7 +71,7 @@ struct Perception {
   bool active[kDirCount];
   bool blocked[kDirCount];
   Real reading[kDirCount];
-  unsigned active_mask;  // bit d: active[d] (rules that ask of all six at once)
+  unsigned active_mask;  // bit d: active[d], set with it in Perceive (for rules that ask of all six at once)
 };
 
 // A reading is active when it is a number within range (a NaN is not: a
