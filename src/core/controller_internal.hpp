@@ -193,9 +193,11 @@ inline const GreedyMoves& Greedy(const ControllerParams& params, const Plane& pl
 
 // The search phase for a UAV at `at` flying to `goal` (docs/algorithm.md §3),
 // with its progress bookkeeping; sets *reached when the goal is reached in
-// both planes. (Inline: every decision runs it.)
-inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at,
-                         Vec3 goal, bool goal_changed, bool is_slot, bool* reached) {
+// both planes. (Inline: every decision runs it. Always: it has one caller, and
+// built for size the inliner may leave an out-of-line copy, 450 bytes more.)
+[[gnu::always_inline]] inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state,
+                                                const Perception& s, Vec3 at, Vec3 goal, bool goal_changed,
+                                                bool is_slot, bool* reached) {
   // phases: XY search until within accuracy in XY, then YZ search
   const Real dx = goal.x - at.x;
   const Real dy = goal.y - at.y;

@@ -464,6 +464,20 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
   return -1;
 }
 
+// Something seen overhead that is not the arena's top face: a plate.
+bool PlateOver(const ControllerParams& params, const Perception& s, Vec3 at) {
+  const int top = static_cast<int>(Dir::kTop);
+  return s.active[top] && at.z + s.reading[top] < params.arena_max.z - params.step_m;
+}
+
+// Under a plate, with the way toward the goal blocked on the horizontal axis
+// that has the most of it left (docs/algorithm.md §12, "Under a plate").
+bool UnderPlateBlocked(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 goal) {
+  if (!PlateOver(params, s, at)) return false;
+  const int axis = Abs(goal.x - at.x) >= Abs(goal.y - at.y) ? 0 : 1;
+  return Blocked(s, DirOf(axis, goal[axis] > at[axis]));
+}
+
 bool OnCentre(const ControllerParams& params, Vec3 at, Vec3 p) {
   for (int a = 0; a < 3; ++a) {
     if (Abs(p[a] - at[a]) > 0.5f * params.step_m + kEps) return false;
@@ -529,7 +543,10 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // the reactive rules' own progress count, or ours: theirs starts afresh at
     // each new altitude or search plane, so a UAV that sweeps a wall from one
     // altitude to the next may never stall by it
-    if (state->stall < kMapStall && link.since_best < kMapNoBest) return false;
+    // ... or at once under a plate with the way ahead blocked: the reactive
+    // rules never look for an opening overhead
+    const bool boxed = !state->dissolved && UnderPlateBlocked(params, s, at, goal);
+    if (state->stall < kMapStall && link.since_best < kMapNoBest && !boxed) return false;
     // a dissolved follower: the map is its last resort, and within a spacing
     // of its slot it settles by the slot rules (SettleAtSlot)
     if (!may_prove && (link.since_best < kMapNoBest || WithinSpacing(params, at, goal))) return false;
@@ -549,7 +566,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     m.decisions = 0;
     m.failures = 0;
     m.search = kSearchIdle;
-    m.tier = 0;
+    m.tier = boxed ? 2 : 0;
     ResetManeuver(state);
   }
   PlanMap& m = *link.plan;
@@ -571,12 +588,20 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
   }
 
   if (m.search == kSearchReady && Label(m, own) != kUnreached) {
+    const bool under = PlateOver(params, s, at);
     for (int tries = 0; tries < kDirCount + 1; ++tries) {
-      if (m.next >= 0 && OnCentre(params, at, CentreOf(m, static_cast<std::uint32_t>(m.next)))) m.next = -1;
       if (m.next < 0) m.next = Downhill(params, m, own);
       if (m.next < 0) break;
+      // the next cell's centre; under a plate, in the UAV's layer, at its own
+      // altitude: where its upward sensor still sees the plate (docs/algorithm.md §12)
+      Vec3 to = CentreOf(m, static_cast<std::uint32_t>(m.next));
+      if (under && Abs(to.z - at.z) < 0.5f * CellM(m)) to.z = at.z;
+      if (OnCentre(params, at, to)) {
+        m.next = -1;
+        continue;
+      }
       Dir dir = Dir::kFront;
-      if (MoveToward(params, s, at, CentreOf(m, static_cast<std::uint32_t>(m.next)), &dir)) {
+      if (MoveToward(params, s, at, to, &dir)) {
         m.held = 0;
         *out = Move(dir, cls);
         return true;

@@ -459,6 +459,27 @@ TEST(Scenarios, CeilingOpeningsAreFoundByThePlanningMap) {
   EXPECT_TRUE(ReadJson(without / "metrics.json")["time_to_goal_s"].is_null());
 }
 
+// Planning map, under a plate (docs/algorithm.md §12): a low ceiling whose
+// openings lie in a strip away from the wall that closes its lower level. The
+// map takes over as soon as the leader is under the plate with the way ahead
+// blocked and sweeps at the altitude that sees the plate: the leader climbs
+// through the strip and all five reach their goals within max_time (waiting
+// for the stall counts, the leader never did); memoryless, none.
+TEST(Scenarios, UnderAPlateTheMapSweepsWhereItSeesThePlate) {
+  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "low-plate-5.yaml";
+  const fs::path dir = FlyTestFlight("low-plate-5", 5);
+  bool through_the_strip = false;  // above the plate's top (1.62 m) over the strip of openings
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 0 && row.x > 5.6 && row.x < 7.5 && row.z > 1.62 + 0.1) through_the_strip = true;
+  }
+  EXPECT_TRUE(through_the_strip);
+  const fs::path without = FreshDir("low-plate-5-memoryless");
+  const Result r0 = RunCli("run " + scenario.string() + " -o " + without.string() +
+                           " --quiet --set planner.memory_kib=0");
+  EXPECT_EQ(r0.exit_code, 1);
+  EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), 0);
+}
+
 TEST(Scenarios, PartitionMediumPassesOver) {
   ExpectAccomplished("partition-medium", 5);
   const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");
