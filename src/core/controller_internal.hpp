@@ -418,6 +418,13 @@ inline constexpr std::int16_t kMapHold = 25;          // decisions to wait for a
 // The axis move toward `to` that is free and goes furthest (an axis counts
 // while more than half a step of it is left); false when none (the trail and
 // the map fly to points this way).
+// Something seen overhead that is not the arena's top face: a plate
+// (docs/algorithm.md §12, "Under a plate").
+inline bool PlateOver(const ControllerParams& params, const Perception& s, Vec3 at) {
+  const int top = static_cast<int>(Dir::kTop);
+  return s.active[top] && at.z + s.reading[top] < params.arena_max.z - params.step_m;
+}
+
 inline bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
   Real longest = 0.5f * params.step_m + kEps;
   bool found = false;

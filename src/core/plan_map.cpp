@@ -464,12 +464,6 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
   return -1;
 }
 
-// Something seen overhead that is not the arena's top face: a plate.
-bool PlateOver(const ControllerParams& params, const Perception& s, Vec3 at) {
-  const int top = static_cast<int>(Dir::kTop);
-  return s.active[top] && at.z + s.reading[top] < params.arena_max.z - params.step_m;
-}
-
 // Under a plate, with the way toward the goal blocked on the horizontal axis
 // that has the most of it left (docs/algorithm.md §12, "Under a plate").
 bool UnderPlateBlocked(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 goal) {
@@ -545,11 +539,12 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // altitude to the next may never stall by it
     // ... or at once under a plate with the way ahead blocked: the reactive
     // rules never look for an opening overhead
-    const bool boxed = !state->dissolved && UnderPlateBlocked(params, s, at, goal);
+    const bool boxed = UnderPlateBlocked(params, s, at, goal);
     if (state->stall < kMapStall && link.since_best < kMapNoBest && !boxed) return false;
     // a dissolved follower: the map is its last resort, and within a spacing
-    // of its slot it settles by the slot rules (SettleAtSlot)
-    if (!may_prove && (link.since_best < kMapNoBest || WithinSpacing(params, at, goal))) return false;
+    // of its slot it settles by the slot rules (SettleAtSlot); under a plate
+    // with the way blocked it maps at once, as a leader does
+    if (!may_prove && ((link.since_best < kMapNoBest && !boxed) || WithinSpacing(params, at, goal))) return false;
     if (!link.plan) {
       link.wants = true;  // the caller hands the map over before the next tick
       return false;
