@@ -415,9 +415,6 @@ inline constexpr std::int16_t kMapRestNever = 32000;  // ... when no grid fits t
 inline constexpr std::uint32_t kMapMaxDecisions = 6000;  // decisions one engagement may last
 inline constexpr std::int16_t kMapHold = 25;          // decisions to wait for a cell flown through to clear
 
-// The axis move toward `to` that is free and goes furthest (an axis counts
-// while more than half a step of it is left); false when none (the trail and
-// the map fly to points this way).
 // Something seen overhead that is not the arena's top face: a plate
 // (docs/algorithm.md §12, "Under a plate").
 inline bool PlateOver(const ControllerParams& params, const Perception& s, Vec3 at) {
@@ -425,6 +422,9 @@ inline bool PlateOver(const ControllerParams& params, const Perception& s, Vec3 
   return s.active[top] && at.z + s.reading[top] < params.arena_max.z - params.step_m;
 }
 
+// The axis move toward `to` that is free and goes furthest (an axis counts
+// while more than half a step of it is left); false when none (the trail and
+// the map fly to points this way).
 inline bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
   Real longest = 0.5f * params.step_m + kEps;
   bool found = false;
