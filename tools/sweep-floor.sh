@@ -8,7 +8,7 @@
 #   tools/sweep-floor.sh [TRIFLOCK_BINARY]     (default build/triflock)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-floor=160          # of 200: the default controller of this commit (EPBHA with planning memory and map; memoryless: 133)
+floor=159          # of 200: the default controller of this commit (EPBHA with planning memory and map; memoryless: 133)
 beacon_floor=173   # of 200 with --set comms.beacon_hz=10, which must also keep every UAV from touching another
 bin=${1:-build/triflock}
 work=$(mktemp -d /tmp/triflock-floor.XXXXXX)

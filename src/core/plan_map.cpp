@@ -539,12 +539,11 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // altitude to the next may never stall by it
     // ... or at once under a plate with the way ahead blocked: the reactive
     // rules never look for an opening overhead
-    const bool boxed = UnderPlateBlocked(params, s, at, goal);
+    const bool boxed = !state->dissolved && UnderPlateBlocked(params, s, at, goal);
     if (state->stall < kMapStall && link.since_best < kMapNoBest && !boxed) return false;
     // a dissolved follower: the map is its last resort, and within a spacing
-    // of its slot it settles by the slot rules (SettleAtSlot); under a plate
-    // with the way blocked it maps at once, as a leader does
-    if (!may_prove && ((link.since_best < kMapNoBest && !boxed) || WithinSpacing(params, at, goal))) return false;
+    // of its slot it settles by the slot rules (SettleAtSlot)
+    if (!may_prove && (link.since_best < kMapNoBest || WithinSpacing(params, at, goal))) return false;
     if (!link.plan) {
       link.wants = true;  // the caller hands the map over before the next tick
       return false;
