@@ -24,6 +24,15 @@
 #else
 #define TRIFLOCK_ONCE
 #endif
+// A small function of the decision path with several callers: built as one
+// unit (Release) it is inlined; otherwise it keeps one out-of-line copy (built
+// for size, the inliner copies it into every caller that has room left, which
+// costs flash: docs/firmware.md, "Sizes").
+#if defined(TRIFLOCK_CORE_ONE_UNIT)
+#define TRIFLOCK_SMALL inline
+#else
+#define TRIFLOCK_SMALL [[gnu::noinline]] inline
+#endif
 
 namespace triflock::core::detail {
 
@@ -49,7 +58,7 @@ struct Plane {
   Real wb;
 };
 
-inline Plane PlaneOf(Phase phase, const ControllerParams& p) {
+TRIFLOCK_SMALL Plane PlaneOf(Phase phase, const ControllerParams& p) {
   if (phase == Phase::kXY) return {0, 1, 2, p.weights[0], p.weights[1]};
   if (phase == Phase::kXZ) return {0, 2, 1, p.weights[0], p.weights[2]};
   TRIFLOCK_ASSERT(phase == Phase::kYZ);
@@ -63,7 +72,7 @@ inline bool InPlane(const Plane& plane, Dir d) { return AxisOf(d) != plane.n; }
 // coordinate: Opposite(UpOf(plane))).
 inline Dir UpOf(const Plane& plane) { return DirOf(plane.n, plane.n == 2); }
 
-inline Real PlaneCost(const Plane& plane, Vec3 at, Vec3 goal) {
+TRIFLOCK_SMALL Real PlaneCost(const Plane& plane, Vec3 at, Vec3 goal) {
   return plane.wa * Abs(goal[plane.a] - at[plane.a]) + plane.wb * Abs(goal[plane.b] - at[plane.b]);
 }
 

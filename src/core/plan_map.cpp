@@ -324,7 +324,10 @@ enum class SearchResult : std::uint8_t { kRunning, kFound, kNoPath, kOverflow };
 // UAV's own cell is reached even when it is marked; a cell flown through is
 // free whatever is marked there. (A decision's instructions are bounded by
 // kMapBudget expansions.)
-SearchResult RunSearch(PlanMap& m, int budget) {
+// (Out of MapStep: inlined, its registers are saved and restored by every
+// decision of the map, and built for size MapStep's caller grows past the
+// inliner's limits; docs/firmware.md.)
+[[gnu::noinline]] SearchResult RunSearch(PlanMap& m, int budget) {
   const auto to = static_cast<std::uint32_t>(m.search_to);
   // locals: a store into the words may alias the header's 16-bit fields, so
   // the loop reads none of them
