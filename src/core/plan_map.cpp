@@ -98,6 +98,7 @@ Real Truncate(Real x) { return Abs(x) < 16777216.0f ? static_cast<Real>(static_c
 // on the UAV's lattice (so it can stand on them); false when it does not fit.
 bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec3 hi, int k) {
   m.goal_cell = -1;  // (a new grid: the goal's cell is found again)
+  m.free_dirs = 0;   // (and no neighbour is known seen free)
   const Real c = static_cast<Real>(k) * params.step_m;
   std::uint32_t count = 1;
   for (int a = 0; a < 3; ++a) {
@@ -239,23 +240,40 @@ void Suspect(PlanMap& m, std::uint32_t k) {
 // reaches into the next cell over and would close a gap of two cells. The
 // UAV's own cell, and a neighbour no sensor sees anything toward, are seen
 // free: no longer suspected.
+//
+// A neighbour seen free once since the UAV came into its cell is not cleared
+// again (PlanMap::free_cell, free_dirs): nothing sets a neighbour's suspected
+// or presumed bit while the UAV stays there. A reading suspects and presumes
+// only in the column of a cell along its own axis, never the UAV's column nor
+// one beside the UAV at its altitude, and presumes over a plate only beside
+// that plate's cell, in the UAV's column; what a decision does after
+// MarkReadings (marks, labels, ForgetMarks) sets neither bit; a disengaged
+// map is not written; a new grid forgets free_dirs (TryLayOut). For the same
+// reasons the clearing may come before the marking: they touch no bit in
+// common.
 void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& s, Vec3 at, std::uint32_t own,
                   std::uint32_t goal) {
   ClearBits(m, own, kSuspect);
   SetVisited(m, own, true);
+  const unsigned inactive = ~s.active_mask & ((1u << kDirCount) - 1u);
+  const unsigned seen = m.free_cell == static_cast<std::int32_t>(own) ? m.free_dirs : 0u;
+  m.free_cell = static_cast<std::int32_t>(own);
+  m.free_dirs = static_cast<std::uint8_t>(seen | inactive);
+  const unsigned clear0 = inactive & ~seen;
+  if (clear0 == 0 && s.active_mask == 0) return;  // nothing new seen free, nothing seen
   const Vec3 centre = CentreOf(m, own);
   std::int32_t around[kDirCount];
   Neighbours(m, own, around);
-  for (int d = 0; d < kDirCount; ++d) {
-    const Dir dir = static_cast<Dir>(d);
-    if (!s.active[d]) {
-      const std::int32_t j = around[d];
-      if (j >= 0) {
-        ClearBits(m, static_cast<std::uint32_t>(j), kSuspect);
-        SetPresumed(m, static_cast<std::uint32_t>(j), false);
-      }
-      continue;
+  for (unsigned clear = clear0; clear != 0; clear &= clear - 1u) {
+    const std::int32_t j = around[__builtin_ctz(clear)];
+    if (j >= 0) {
+      ClearBits(m, static_cast<std::uint32_t>(j), kSuspect);
+      SetPresumed(m, static_cast<std::uint32_t>(j), false);
     }
+  }
+  for (unsigned active = s.active_mask; active != 0; active &= active - 1u) {
+    const int d = __builtin_ctz(active);
+    const Dir dir = static_cast<Dir>(d);
     bool centred = true;
     for (int a = 0; a < 3; ++a) {
       if (a != AxisOf(dir) && Abs(at[a] - centre[a]) > params.step_m + kEps) centred = false;

@@ -141,6 +141,12 @@ struct PlanMap {
   bool search_wide = false;        // breadth-first (no heuristic): after an A* search overflowed its queue
   std::int32_t next = -1;          // the cell flown to (its centre), -1: choose one
   std::int32_t goal_cell = -1;     // the goal's cell (the nearest one), -1: not known on this grid yet
+  // the cell the UAV was in at its last decision on the map, and the
+  // directions (bit d: Dir d) toward which its sensors saw nothing since it
+  // came into it: those neighbours are seen free already (plan_map.cpp,
+  // MarkReadings); 0: none known (a new grid)
+  std::int32_t free_cell = -1;
+  std::uint8_t free_dirs = 0;
   std::uint32_t decisions = 0;     // decisions since the map took over
   std::uint8_t search = 0;         // kSearch* (plan_map.cpp)
   std::uint8_t tier = 0;           // 0: suspected cells count as occupied; 1: but beside the UAV; 2: marks and presumed cells; 3: only marks

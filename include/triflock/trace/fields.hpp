@@ -224,6 +224,8 @@ void VisitWorkspace(V& v, core::ControllerWorkspace& w) {
   v("map.search_wide", m.search_wide);
   v("map.next", m.next);
   v("map.goal_cell", m.goal_cell);
+  v("map.free_cell", m.free_cell);
+  v("map.free_dirs", m.free_dirs);
   v("map.decisions", m.decisions);
   v("map.search", m.search);
   v("map.tier", m.tier);
