@@ -605,11 +605,18 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
   if (m.search == kSearchReady && Label(m, own) != kUnreached) {
     const bool under = PlateOver(params, s, at);
     for (int tries = 0; tries < kDirCount + 1; ++tries) {
-      if (m.next < 0) m.next = Downhill(params, m, own);
-      if (m.next < 0) break;
+      if (m.next < 0) {
+        m.next = Downhill(params, m, own);
+        if (m.next < 0) break;
+        // (the next cell's centre is found when the cell is chosen, not every decision)
+        const Vec3 c = CentreOf(m, static_cast<std::uint32_t>(m.next));
+        m.next_centre[0] = c.x;
+        m.next_centre[1] = c.y;
+        m.next_centre[2] = c.z;
+      }
       // the next cell's centre; under a plate, in the UAV's layer, at its own
       // altitude: where its upward sensor still sees the plate (docs/algorithm.md §12)
-      Vec3 to = CentreOf(m, static_cast<std::uint32_t>(m.next));
+      Vec3 to{m.next_centre[0], m.next_centre[1], m.next_centre[2]};
       if (under && Abs(to.z - at.z) < 0.5f * CellM(m)) to.z = at.z;
       if (OnCentre(params, at, to)) {
         m.next = -1;

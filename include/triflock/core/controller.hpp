@@ -140,6 +140,7 @@ struct PlanMap {
   std::int32_t search_to = -1;     // the cell the search heads for: the UAV's when it started
   bool search_wide = false;        // breadth-first (no heuristic): after an A* search overflowed its queue
   std::int32_t next = -1;          // the cell flown to (its centre), -1: choose one
+  float next_centre[3] = {0, 0, 0};  // m, world frame: that cell's centre, found when it is chosen
   std::int32_t goal_cell = -1;     // the goal's cell (the nearest one), -1: not known on this grid yet
   // the cell the UAV was in at its last decision on the map, and the
   // directions (bit d: Dir d) toward which its sensors saw nothing since it

@@ -223,6 +223,7 @@ void VisitWorkspace(V& v, core::ControllerWorkspace& w) {
   v("map.search_to", m.search_to);
   v("map.search_wide", m.search_wide);
   v("map.next", m.next);
+  for (float& c : m.next_centre) v("map.next_centre", c);
   v("map.goal_cell", m.goal_cell);
   v("map.free_cell", m.free_cell);
   v("map.free_dirs", m.free_dirs);

@@ -5,10 +5,11 @@
 // I/O): the replayer reads through a caller's callback and carves its memory
 // from a caller's arena.
 //
-// Format version 5 (version 1 held the reals as binary64, now binary32, the
+// Format version 6 (version 1 held the reals as binary64, now binary32, the
 // core's core::Real; version 2 had the planning map's breadth-first queue,
 // now its A* buckets; version 3 had no goal cell in the map's header, version
-// 4 not the cell and directions seen free), every number little-endian,
+// 4 not the cell and directions seen free, version 5 not the next cell's
+// centre), every number little-endian,
 // every record field by field (trace/fields.hpp):
 //   header  "TFTRACE1", u32 version, u32 UAV count, u32 map words a UAV (0: memoryless)
 //   per UAV params, u8 + waypoints, u8 + links, u8 + team slots, initial state
@@ -28,7 +29,7 @@
 namespace triflock::trace {
 
 inline constexpr char kMagic[8] = {'T', 'F', 'T', 'R', 'A', 'C', 'E', '1'};
-inline constexpr std::uint32_t kVersion = 5;
+inline constexpr std::uint32_t kVersion = 6;
 inline constexpr std::uint8_t kTagTick = 1;
 inline constexpr std::uint8_t kTagEnd = 2;
 inline constexpr std::uint8_t kFlagMapHandedOver = 1;
