@@ -34,7 +34,7 @@ set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${TRIFLOCK_PORT_LTO})
 # of loop invariants or common code, no value-range or dominator-based jump threading, no partial
 # redundancy elimination (each duplicates code to save a few cycles), no block reordering, no
 # second scheduling pass and no saving of registers around calls (they lengthen the code): about
-# 800 bytes of the flight path's flash (docs/firmware.md, "Sizes"; without link-time optimisation
+# 500 bytes of the flight path's flash (docs/firmware.md, "Sizes"; without link-time optimisation
 # they save nothing there). Given to the link too, where link-time optimisation compiles.
 if(TRIFLOCK_PORT_LTO)
   set(TRIFLOCK_SIZE_FLAGS -fno-ipa-cp -fno-ipa-sra -fno-tree-ch -fno-move-loop-invariants -fno-code-hoisting
