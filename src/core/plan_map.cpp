@@ -485,12 +485,11 @@ std::int32_t Downhill(const ControllerParams& params, const PlanMap& m, std::uin
   return -1;
 }
 
-// Under a plate, with the way toward the goal blocked on the horizontal axis
-// that has the most of it left (docs/algorithm.md §12, "Under a plate").
-bool UnderPlateBlocked(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 goal) {
-  if (!PlateOver(params, s, at)) return false;
-  const int axis = Abs(goal.x - at.x) >= Abs(goal.y - at.y) ? 0 : 1;
-  return Blocked(s, DirOf(axis, goal[axis] > at[axis]));
+// The way toward the goal blocked along x or y, where more than a step of it
+// is left (docs/algorithm.md §12, "Under a plate" and "Climbing first").
+bool WayBlocked(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 goal) {
+  return (Abs(goal.x - at.x) > params.step_m && Blocked(s, DirOf(0, goal.x > at.x))) ||
+         (Abs(goal.y - at.y) > params.step_m && Blocked(s, DirOf(1, goal.y > at.y)));
 }
 
 bool OnCentre(const ControllerParams& params, Vec3 at, Vec3 p) {
@@ -560,11 +559,18 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // altitude to the next may never stall by it
     // ... or at once under a plate with the way ahead blocked: the reactive
     // rules never look for an opening overhead
-    const bool boxed = !state->dissolved && UnderPlateBlocked(params, s, at, goal);
+    const bool blocked = WayBlocked(params, s, at, goal);
+    const bool boxed = blocked && PlateOver(params, s, at);
     if (state->stall < kMapStall && link.since_best < kMapNoBest && !boxed) return false;
     // a dissolved follower: the map is its last resort, and within a spacing
     // of its slot it settles by the slot rules (SettleAtSlot)
     if (!may_prove && (link.since_best < kMapNoBest || WithinSpacing(params, at, goal))) return false;
+    // nothing overhead and the way toward the goal blocked: climb first, to see
+    // whether a plate is over the UAV, or the top of what blocks it
+    if (blocked && !s.active[static_cast<int>(Dir::kTop)]) {
+      *out = Move(Dir::kTop, cls);
+      return true;
+    }
     if (!link.plan) {
       link.wants = true;  // the caller hands the map over before the next tick
       return false;
@@ -648,8 +654,8 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // a decision of its own: clearing the distances (and forgetting the marks)
     // costs as much as a budget of expansions
     if (m.search == kSearchForget) ForgetMarks(m);
-    // (once an A* queue overflowed, the engagement searches breadth-first)
-    StartSearch(m, goal_cell, own, m.tier, m.search == kSearchWide || m.search_wide);
+    // (an A* search whose queue overflowed is done again breadth-first)
+    StartSearch(m, goal_cell, own, m.tier, m.search == kSearchWide);
     *out = Hover(cls);
     return true;
   }

@@ -480,6 +480,26 @@ TEST(Scenarios, UnderAPlateTheMapSweepsWhereItSeesThePlate) {
   EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), 0);
 }
 
+// A ceiling 0.8 m over the leader's cruise altitude, out of its upward
+// sensor's reach, and a wall closing its lower level (docs/algorithm.md §12,
+// "Climbing first"): stalled at that wall with nothing overhead, the leader
+// climbs before its map sweeps the wall, sees the plate within 40 s and
+// reaches the goal by 120 s of 170 (sweeping the wall at its altitude first it
+// climbed at 77 s and arrived at 153 s, and a follower never did).
+TEST(Scenarios, StalledWithNothingOverheadTheLeaderClimbsFirst) {
+  const fs::path dir = FlyTestFlight("high-plate-3", 3);
+  double climbed = -1;  // when the leader first rose to 1.35 m at the far wall (x 7.6)
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 0 && row.x > 7.0 && row.z > 1.35) {
+      climbed = row.t;
+      break;
+    }
+  }
+  EXPECT_GT(climbed, 0.0);
+  EXPECT_LT(climbed, 40.0);
+  EXPECT_LT(ReadJson(dir / "metrics.json")["time_to_goal_s"].get<double>(), 120.0);
+}
+
 TEST(Scenarios, PartitionMediumPassesOver) {
   ExpectAccomplished("partition-medium", 5);
   const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");
