@@ -559,7 +559,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // altitude to the next may never stall by it
     // ... or at once under a plate with the way ahead blocked: the reactive
     // rules never look for an opening overhead
-    const bool blocked = WayBlocked(params, s, at, goal);
+    const bool blocked = !state->dissolved && WayBlocked(params, s, at, goal);
     const bool boxed = blocked && PlateOver(params, s, at);
     if (state->stall < kMapStall && link.since_best < kMapNoBest && !boxed) return false;
     // a dissolved follower: the map is its last resort, and within a spacing
@@ -567,7 +567,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     if (!may_prove && (link.since_best < kMapNoBest || WithinSpacing(params, at, goal))) return false;
     // nothing overhead and the way toward the goal blocked: climb first, to see
     // whether a plate is over the UAV, or the top of what blocks it
-    if (blocked && !s.active[static_cast<int>(Dir::kTop)]) {
+    if (blocked && !s.active[static_cast<int>(Dir::kTop)] && at.z + params.block_distance_m < params.arena_max.z) {
       *out = Move(Dir::kTop, cls);
       return true;
     }

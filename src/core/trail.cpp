@@ -150,10 +150,7 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
   // decides here every time)
   if (t->cursor < 0 && (near_leader || WithinSpacing(params, at, slot))) return false;
   const GreedyMoves& greedy = Greedy(params, plane, s, at, slot, moves);
-  // (a slot over a plate overhead is not free, whatever the plane's moves: the
-  // trail leads up through the opening the leader found; docs/algorithm.md §12)
-  const int top = static_cast<int>(Dir::kTop);
-  const bool free_to_slot = (greedy.found || !greedy.any) && !(s.active[top] && slot.z > at.z + s.reading[top]);
+  const bool free_to_slot = greedy.found || !greedy.any;
   if (t->cursor < 0) {
     // the way to the slot has just been blocked (the slot rules would start a
     // maneuver; one under way is left to finish) away from the leader's last places

@@ -3,7 +3,7 @@
 # (x 5.6 .. 7.5) away from that wall; made by `triflock worlds --count 1000 --seed 3 --uavs
 # 3,5,15,100` (world 53). Under the plate with the way ahead blocked, the planning map takes over
 # at once and sweeps at the altitude from which the upward sensor sees the plate, up through an
-# opening (docs/algorithm.md §12, "Under a plate"): all five at their goals at 110 s of 160.
+# opening (docs/algorithm.md §12, "Under a plate"): all five at their goals at 156 s of 160.
 # Waiting for the stall counts and flying the cells' centres, the leader never got there.
 format: triflock/1
 name: low-plate-5
