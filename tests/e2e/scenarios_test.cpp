@@ -332,34 +332,60 @@ TEST(Scenarios, AWideHangingSlabIsProbedOverAndUnderWhereTheLeaderMeetsIt) {
   EXPECT_LT(lowest_under, 1.1 - 0.1);
 }
 
-// Dissolved followers plan with a map of their own (docs/algorithm.md §12):
-// two followers whose held slots lie behind a zigzag of walls reach them; the
-// report lists the maps, a follower's among them.
-TEST(Scenarios, DissolvedFollowersBehindAZigzagPlanWithAMapOfTheirOwn) {
-  const fs::path dir = FlyTestFlight("zigzag-dissolve-15", 15);
+// The UAVs that follow someone and whose planning map the report lists.
+std::set<int> FollowersWithMaps(const fs::path& dir) {
   std::ifstream in(dir / "report.html");
   const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string open = "id=\"triflock-data\">";
   const auto from = html.find(open);
-  ASSERT_NE(from, std::string::npos);
+  EXPECT_NE(from, std::string::npos);
+  if (from == std::string::npos) return {};
   const auto to = html.find("</script>", from);
   const auto data = nlohmann::json::parse(html.substr(from + open.size(), to - from - open.size()));
-  std::set<int> followers_with_maps;
+  std::set<int> followers;
   for (const auto& map : data["memory"]) {
     const int uav = map["uav"].get<int>();
-    if (data["uavs"][uav]["leader"].get<int>() >= 0) followers_with_maps.insert(uav);  // follows someone
+    if (data["uavs"][uav]["leader"].get<int>() >= 0) followers.insert(uav);  // follows someone
   }
-  EXPECT_FALSE(followers_with_maps.empty());
+  return followers;
+}
+
+// Two followers whose held slots lie behind a zigzag of walls reach them with
+// planning memory (docs/algorithm.md §12, "Dissolved followers"; memoryless,
+// only two UAVs reach their goals).
+TEST(Scenarios, DissolvedFollowersBehindAZigzagReachTheirSlots) {
+  FlyTestFlight("zigzag-dissolve-15", 15);
+  const fs::path without = FreshDir("zigzag-dissolve-15-memoryless");
+  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "zigzag-dissolve-15.yaml";
+  const Result r0 = RunCli("run " + scenario.string() + " -o " + without.string() +
+                           " --quiet --set planner.memory_kib=0");
+  EXPECT_EQ(r0.exit_code, 1);
+  EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), 2);  // the paper's rules
+}
+
+// Dissolved followers plan with a map of their own (docs/algorithm.md §12):
+// after the team goal, UAVs whose held slots lie behind walls stall there and
+// map as a leader does; the report lists their maps.
+TEST(Scenarios, DissolvedFollowersPlanWithAMapOfTheirOwn) {
+  EXPECT_FALSE(FollowersWithMaps(FlyTestFlight("long-wall-relay", 9)).empty());
+  EXPECT_FALSE(FollowersWithMaps(FlyTestFlight("settle-x-5", 5)).empty());
 }
 
 // Settling x (docs/algorithm.md §3): a UAV whose YZ search toward its
 // individual goal began while another UAV stood in its way along x settles x
-// once the way clears, instead of hovering a step from its goal until max_time.
+// once the way clears, instead of hovering a step from its goal until max_time:
+// UAV 1 reaches its goal within a minute of the team goal (16 s after it).
 TEST(Scenarios, AFixedGoalIsSettledOnceTheUavInTheWayMovesOn) {
   const fs::path dir = FlyTestFlight("settle-x-5", 5);
-  const auto m = ReadJson(dir / "metrics.json");
-  ASSERT_FALSE(m["completion_time_s"].is_null());
-  EXPECT_LT(m["completion_time_s"].get<double>(), 400.0);  // of max_time 500
+  const double team_goal = ReadJson(dir / "metrics.json")["time_to_goal_s"].get<double>();
+  double reached = -1;
+  std::ifstream events(dir / "events.jsonl");
+  for (std::string line; std::getline(events, line);) {
+    const auto e = nlohmann::json::parse(line);
+    if (e["type"] == "goal_reached" && e["uav"] == 1) reached = e["t"].get<double>();
+  }
+  ASSERT_GE(reached, 0.0);
+  EXPECT_LT(reached - team_goal, 60.0);
 }
 
 // Beacons (docs/algorithm.md §12): a hundred UAVs in one formation through

@@ -3,7 +3,8 @@
 # walls, and the reactive rules, with the trail retraced once, swept the walls until max_time
 # (13 of 15 at their goals). With planning memory a dissolved follower whose slot rules have not
 # come nearer than ever for 200 decisions plans with a map of its own, as a leader does
-# (docs/algorithm.md §12, "Dissolved followers"); all fifteen reach their goals.
+# (docs/algorithm.md §12, "Dissolved followers"); all fifteen reach their goals (since the leader
+# climbs first when stalled, §12 "Climbing first", without a follower's map).
 format: triflock/1
 name: zigzag-dissolve-15
 seed: 24894
