@@ -122,6 +122,7 @@ size=build-fw-size
 cmake -S ports/stm32f405 -B "$size" -DCMAKE_BUILD_TYPE=MinSizeRel -DTRIFLOCK_PORT_ASSERTS=OFF -DTRIFLOCK_PORT_LTO=ON \
   -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
 cmake --build "$size" -j "$(nproc)" --target replay >/dev/null
+release_logs=()
 for scenario in scenarios/*.yaml; do
   name=$(basename "$scenario" .yaml)
   dir=$build/replay/$name
@@ -140,13 +141,30 @@ for scenario in scenarios/*.yaml; do
     (cd "$dir" && timeout 300 qemu-system-arm -M netduinoplus2 -nographic -icount shift=0 \
       -semihosting-config enable=on,target=native -kernel "$OLDPWD/$firmware/replay.elf" </dev/null >replay.log 2>&1) ||
       status=$?
-    sed "s/^replay:/$label:/" "$dir/replay.log"
+    sed "s/^replay:/$label:/" "$dir/replay.log" | grep -v "^$label:   histogram"
+    if [ "$firmware" = "$release" ]; then
+      cp "$dir/replay.log" "$dir/replay-release.log"
+      release_logs+=("$dir/replay-release.log")
+    fi
     if [ "$status" -ne 0 ] || ! grep -qx "replay: identical" "$dir/replay.log"; then
       echo "firmware: the target's replay of $name ($firmware) differs from the host's (exit status $status)" >&2
       exit 1
     fi
   done
 done
+# the Release build's figures over every shipped scenario's decisions together (the replayer's
+# histograms summed; a quantile is its bucket's middle, as the replayer reports it)
+awk '/^replay:   histogram/ {
+       for (i = 6; i <= NF; ++i) { split($i, kv, ":"); if (kv[1] == "over") over += kv[2]; else h[kv[1] + 0] += kv[2]; n += kv[2] }
+       ++traces }
+     /^replay:   instructions a decision, worst/ { if ($NF + 0 > worst) worst = $NF + 0 }
+     /^replay:   instructions, all decisions/ { total += $NF }
+     function quantile(per_mille,   want, seen, b) {
+       want = int((n * per_mille + 999) / 1000); seen = 0
+       for (b = 0; b < 32768; b += 8) { seen += h[b]; if (seen >= want && want > 0) return b + 4 }
+       return worst }
+     END { printf "firmware: Release, the %d decisions of the %d traces together: instructions a decision, median %d, p99 %d, worst %d, mean %d\n",
+             n, traces, quantile(500), quantile(990), worst, n ? total / n : 0 }' "${release_logs[@]}"
 arm-none-eabi-size "$build/replay.elf" "$release/replay.elf" "$size/replay.elf"
 echo "firmware: the core's objects, Release"
 arm-none-eabi-size -t "$release/libtriflock_core.a" | tail -1

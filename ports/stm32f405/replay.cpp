@@ -154,6 +154,22 @@ int main() {
   Line("instructions a decision, worst", g_costs.worst);
   Line("instructions a decision, mean", g_costs.decisions ? static_cast<unsigned long>(g_costs.total / g_costs.decisions) : 0);
   Line("instructions a tick, worst", g_costs.worst_tick);
+  Line("instructions, all decisions", static_cast<unsigned long>(g_costs.total));
+  // every bucket that holds a decision (its first count, then how many; "over" for
+  // those past the last), for figures over several traces (tools/firmware.sh)
+  Write("replay:   histogram of 8-instruction buckets");
+  for (std::uint32_t b = 0; b < kBuckets; ++b) {
+    if (g_costs.histogram[b] == 0) continue;
+    Write(" ");
+    WriteInt(static_cast<long>(b * kBucket));
+    Write(":");
+    WriteInt(static_cast<long>(g_costs.histogram[b]));
+  }
+  if (g_costs.over > 0) {
+    Write(" over:");
+    WriteInt(static_cast<long>(g_costs.over));
+  }
+  Write("\n");
   Line("timer read overhead", g_costs.overhead);
   Line("timer counts for 2000 instructions", loop_counts);
   Line("stack used (bytes)", stack);
