@@ -221,10 +221,24 @@ TEST(Scenarios, LargeFormationSettlesWhereItsSlotIsAgainstAWall) {
   EXPECT_EQ(at_end, 40);
 }
 
+fs::path TestFlight(const std::string& name) {
+  return fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / (name + ".yaml");
+}
+
+// Flies `scenario` with the paper's memoryless rules (planner.memory_kib 0)
+// into a fresh folder; expects the mission to fail (exit 1). Returns its metrics.
+nlohmann::json FlyMemoryless(const fs::path& scenario) {
+  const fs::path without = FreshDir(scenario.stem().string() + "-memoryless");
+  const Result r0 = RunCli("run " + scenario.string() + " -o " + without.string() +
+                           " --quiet --set planner.memory_kib=0");
+  EXPECT_EQ(r0.exit_code, 1) << scenario;
+  return ReadJson(without / "metrics.json");
+}
+
 // Flies tests/data/flights/NAME.yaml into a fresh folder; expects success with
 // every UAV at its goal and no collision. Returns the folder.
 fs::path FlyTestFlight(const std::string& name, int uavs) {
-  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / (name + ".yaml");
+  const fs::path scenario = TestFlight(name);
   const fs::path dir = FreshDir(name);
   const Result r = RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
   EXPECT_EQ(r.exit_code, 0) << name << ": " << r.stderr_text;
@@ -267,11 +281,7 @@ void ExpectTheTrailBringsEveryoneThrough(const fs::path& scenario, int uavs, int
   EXPECT_EQ(m["collisions"]["uav_uav"].get<int>(), 0);
   EXPECT_EQ(m["collisions"]["uav_obstacle"].get<int>(), 0);
   if (memoryless_reached < 0) return;
-  const fs::path without = FreshDir(scenario.stem().string() + "-memoryless");
-  const Result r0 = RunCli("run " + scenario.string() + " -o " + without.string() +
-                           " --quiet --set planner.memory_kib=0");
-  EXPECT_EQ(r0.exit_code, 1);
-  EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), memoryless_reached);
+  EXPECT_EQ(FlyMemoryless(scenario)["goals_reached"].get<int>(), memoryless_reached);
 }
 
 TEST(Scenarios, DoubleCupFollowersRetraceTheLeadersTrail) {
@@ -279,26 +289,21 @@ TEST(Scenarios, DoubleCupFollowersRetraceTheLeadersTrail) {
 }
 
 TEST(Scenarios, PartitionThenSlabFollowerRetracesTheLeadersTrail) {
-  ExpectTheTrailBringsEveryoneThrough(
-      fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "partition-then-slab.yaml", 3, -1);
+  ExpectTheTrailBringsEveryoneThrough(TestFlight("partition-then-slab"), 3, -1);
 }
 
 // Planning memory's layer search (docs/algorithm.md §12): a slab hanging across
 // the whole arena. The leader meets both side faces at its altitude, tries the
 // lowest altitude and passes under; the memoryless rules never find the way.
 TEST(Scenarios, HangingSlabIsPassedUnderWithPlanningMemory) {
-  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "hanging-slab.yaml";
+  const fs::path scenario = TestFlight("hanging-slab");
   const fs::path dir = FlyTestFlight("hanging-slab", 3);
   double lowest_under = 1e9;  // the leader's altitude under the slab (x 4 .. 4.6)
   for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
     if (row.id == 0 && row.x > 4.0 && row.x < 4.6) lowest_under = std::min(lowest_under, row.z);
   }
   EXPECT_LT(lowest_under, 1.0 - 0.1);  // under the slab with the UAV's radius to spare
-  const fs::path without = FreshDir("hanging-slab-memoryless");
-  const Result r0 = RunCli("run " + scenario.string() + " -o " + without.string() +
-                           " --quiet --set planner.memory_kib=0");
-  EXPECT_EQ(r0.exit_code, 1);
-  EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), 0);
+  EXPECT_EQ(FlyMemoryless(scenario)["goals_reached"].get<int>(), 0);
 }
 
 // Reflex memory (docs/algorithm.md §12): a table leg across a cube diagonal of
@@ -307,7 +312,7 @@ TEST(Scenarios, HangingSlabIsPassedUnderWithPlanningMemory) {
 // the leg is touched at most twice (remembering the direction alone, the
 // follower touched it 316 times), and every UAV still reaches its goal.
 TEST(Scenarios, AThinLegIsNotTouchedAgainFromTheSamePlace) {
-  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "table-legs-15.yaml";
+  const fs::path scenario = TestFlight("table-legs-15");
   const fs::path dir = FreshDir("table-legs-15");
   RunCli("run " + scenario.string() + " -o " + dir.string() + " --quiet");
   const auto m = ReadJson(dir / "metrics.json");
@@ -355,12 +360,7 @@ std::set<int> FollowersWithMaps(const fs::path& dir) {
 // only two UAVs reach their goals).
 TEST(Scenarios, DissolvedFollowersBehindAZigzagReachTheirSlots) {
   FlyTestFlight("zigzag-dissolve-15", 15);
-  const fs::path without = FreshDir("zigzag-dissolve-15-memoryless");
-  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "zigzag-dissolve-15.yaml";
-  const Result r0 = RunCli("run " + scenario.string() + " -o " + without.string() +
-                           " --quiet --set planner.memory_kib=0");
-  EXPECT_EQ(r0.exit_code, 1);
-  EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), 2);  // the paper's rules
+  EXPECT_EQ(FlyMemoryless(TestFlight("zigzag-dissolve-15"))["goals_reached"].get<int>(), 2);  // the paper's rules
 }
 
 // Dissolved followers plan with a map of their own (docs/algorithm.md §12):
@@ -393,8 +393,7 @@ TEST(Scenarios, AFixedGoalIsSettledOnceTheUavInTheWayMovesOn) {
 // cones touch; with them nobody does, every UAV reaches its goal, the beacons
 // are counted with the messages, and the flight is the same at any thread count.
 TEST(Scenarios, BeaconsKeepACrowdedFormationFromTouching) {
-  const fs::path scenario =
-      fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "crowded-boxes-100.yaml";
+  const fs::path scenario = TestFlight("crowded-boxes-100");
   const fs::path without = FreshDir("crowded-no-beacons");
   RunCli("run " + scenario.string() + " -o " + without.string() + " --quiet");
   const auto m0 = ReadJson(without / "metrics.json");
@@ -458,11 +457,7 @@ TEST(Scenarios, SealedGoalIsReportedUnreachableLongBeforeMaxTime) {
   EXPECT_LT(mt["sim_time_s"].get<double>(), 300.0);
 
   // memoryless: no map, nothing is proved, the run lasts until max_time
-  const fs::path without = FreshDir("sealed-goal-memoryless");
-  const Result r0 = RunCli("run " + Scenario("sealed-goal").string() + " -o " + without.string() +
-                           " --quiet --set planner.memory_kib=0");
-  EXPECT_EQ(r0.exit_code, 1);
-  const auto m0 = ReadJson(without / "metrics.json");
+  const auto m0 = FlyMemoryless(Scenario("sealed-goal"));
   EXPECT_FALSE(m0.contains("unreachable"));
   EXPECT_DOUBLE_EQ(m0["sim_time_s"].get<double>(), 600.0);
 }
@@ -478,11 +473,7 @@ TEST(Scenarios, CeilingOpeningsAreFoundByThePlanningMap) {
     if (row.id == 0) max_z = std::max(max_z, row.z);
   }
   EXPECT_GT(max_z, 1.95);  // above the ceiling's top
-  const fs::path without = FreshDir("ceiling-openings-memoryless");
-  const Result r0 = RunCli("run " + Scenario("ceiling-openings").string() + " -o " + without.string() +
-                           " --quiet --set planner.memory_kib=0");
-  EXPECT_EQ(r0.exit_code, 1);
-  EXPECT_TRUE(ReadJson(without / "metrics.json")["time_to_goal_s"].is_null());
+  EXPECT_TRUE(FlyMemoryless(Scenario("ceiling-openings"))["time_to_goal_s"].is_null());
 }
 
 // Planning map, under a plate (docs/algorithm.md §12): a low ceiling whose
@@ -492,18 +483,14 @@ TEST(Scenarios, CeilingOpeningsAreFoundByThePlanningMap) {
 // through the strip and all five reach their goals within max_time (waiting
 // for the stall counts, the leader never did); memoryless, none.
 TEST(Scenarios, UnderAPlateTheMapSweepsWhereItSeesThePlate) {
-  const fs::path scenario = fs::path(TRIFLOCK_SOURCE_DIR) / "tests" / "data" / "flights" / "low-plate-5.yaml";
+  const fs::path scenario = TestFlight("low-plate-5");
   const fs::path dir = FlyTestFlight("low-plate-5", 5);
   bool through_the_strip = false;  // above the plate's top (1.62 m) over the strip of openings
   for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
     if (row.id == 0 && row.x > 5.6 && row.x < 7.5 && row.z > 1.62 + 0.1) through_the_strip = true;
   }
   EXPECT_TRUE(through_the_strip);
-  const fs::path without = FreshDir("low-plate-5-memoryless");
-  const Result r0 = RunCli("run " + scenario.string() + " -o " + without.string() +
-                           " --quiet --set planner.memory_kib=0");
-  EXPECT_EQ(r0.exit_code, 1);
-  EXPECT_EQ(ReadJson(without / "metrics.json")["goals_reached"].get<int>(), 0);
+  EXPECT_EQ(FlyMemoryless(scenario)["goals_reached"].get<int>(), 0);
 }
 
 // A ceiling 0.8 m over the leader's cruise altitude, out of its upward
