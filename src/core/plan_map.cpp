@@ -538,7 +538,6 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     if (link.plan) {  // a new distance field
       link.plan->goal_cell = -1;
       link.plan->search = kSearchIdle;
-      link.plan->search_wide = false;
       link.plan->tier = 0;
       link.plan->failures = 0;
     }
@@ -583,7 +582,6 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       return false;
     }
     m.engaged = true;
-    m.search_wide = false;
     m.decisions = 0;
     m.failures = 0;
     m.search = kSearchIdle;
