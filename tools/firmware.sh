@@ -105,9 +105,10 @@ echo "firmware: the host flies the same outputs (digest ${host_digest#smoke:   d
 
 # every shipped scenario's trace (triflock run --trace, docs/onboard.md) replayed on the target: every
 # tick's outputs and state after bit for bit the host's; TIM2 counts the instructions of each
-# decision (-icount shift=0: one count a guest instruction). Twice: the MinSizeRel build above, with
-# the core's assertions on, and a Release build (-O3, assertions off; the decision path compiled as
-# one unit), the one a flight would fly, whose counts are the cost docs/onboard.md quotes
+# decision (-icount shift=0: one count a guest instruction). Three times: the MinSizeRel build above,
+# with the core's assertions on, a Release build (-O3, assertions off; the decision path compiled as
+# one unit: the fastest) and the size build below (the one a flight ships, within both the flash and
+# the decision budgets of docs/onboard.md)
 triflock=${TRIFLOCK:-build/triflock}
 if [ ! -x "$triflock" ]; then
   echo "firmware: $triflock is not built (the README's first command builds it; or set TRIFLOCK)" >&2
@@ -123,6 +124,7 @@ cmake -S ports/stm32f405 -B "$size" -DCMAKE_BUILD_TYPE=MinSizeRel -DTRIFLOCK_POR
   -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-cortex-m4f.cmake" >/dev/null
 cmake --build "$size" -j "$(nproc)" --target replay >/dev/null
 release_logs=()
+size_logs=()
 for scenario in scenarios/*.yaml; do
   name=$(basename "$scenario" .yaml)
   dir=$build/replay/$name
@@ -146,25 +148,34 @@ for scenario in scenarios/*.yaml; do
       cp "$dir/replay.log" "$dir/replay-release.log"
       release_logs+=("$dir/replay-release.log")
     fi
+    if [ "$firmware" = "$size" ]; then
+      cp "$dir/replay.log" "$dir/replay-size.log"
+      size_logs+=("$dir/replay-size.log")
+    fi
     if [ "$status" -ne 0 ] || ! grep -qx "replay: identical" "$dir/replay.log"; then
       echo "firmware: the target's replay of $name ($firmware) differs from the host's (exit status $status)" >&2
       exit 1
     fi
   done
 done
-# the Release build's figures over every shipped scenario's decisions together (the replayer's
-# histograms summed; a quantile is its bucket's middle, as the replayer reports it)
-awk '/^replay:   histogram/ {
-       for (i = 6; i <= NF; ++i) { split($i, kv, ":"); if (kv[1] == "over") over += kv[2]; else h[kv[1] + 0] += kv[2]; n += kv[2] }
-       ++traces }
-     /^replay:   instructions a decision, worst/ { if ($NF + 0 > worst) worst = $NF + 0 }
-     /^replay:   instructions, all decisions/ { total += $NF }
-     function quantile(per_mille,   want, seen, b) {
-       want = int((n * per_mille + 999) / 1000); seen = 0
-       for (b = 0; b < 32768; b += 8) { seen += h[b]; if (seen >= want && want > 0) return b + 4 }
-       return worst }
-     END { printf "firmware: Release, the %d decisions of the %d traces together: instructions a decision, median %d, p99 %d, worst %d, mean %d\n",
-             n, traces, quantile(500), quantile(990), worst, n ? total / n : 0 }' "${release_logs[@]}"
+# the figures of the Release build and of the size build (the one a flight ships: docs/onboard.md)
+# over every shipped scenario's decisions together (the replayer's histograms summed; a quantile is
+# its bucket's middle, as the replayer reports it)
+pooled() {
+  awk -v build="$1" '/^replay:   histogram/ {
+         for (i = 6; i <= NF; ++i) { split($i, kv, ":"); if (kv[1] == "over") over += kv[2]; else h[kv[1] + 0] += kv[2]; n += kv[2] }
+         ++traces }
+       /^replay:   instructions a decision, worst/ { if ($NF + 0 > worst) worst = $NF + 0 }
+       /^replay:   instructions, all decisions/ { total += $NF }
+       function quantile(per_mille,   want, seen, b) {
+         want = int((n * per_mille + 999) / 1000); seen = 0
+         for (b = 0; b < 32768; b += 8) { seen += h[b]; if (seen >= want && want > 0) return b + 4 }
+         return worst }
+       END { printf "firmware: %s, the %d decisions of the %d traces together: instructions a decision, median %d, p99 %d, worst %d, mean %d\n",
+               build, n, traces, quantile(500), quantile(990), worst, n ? total / n : 0 }' "${@:2}"
+}
+pooled Release "${release_logs[@]}"
+pooled "MinSizeRel, LTO" "${size_logs[@]}"
 arm-none-eabi-size "$build/replay.elf" "$release/replay.elf" "$size/replay.elf"
 echo "firmware: the core's objects, Release"
 arm-none-eabi-size -t "$release/libtriflock_core.a" | tail -1

@@ -33,6 +33,14 @@
 #else
 #define TRIFLOCK_SMALL [[gnu::noinline]] inline
 #endif
+// The planning map's search loop, the most a decision can cost: built for size
+// (-Os) it is still compiled for speed, about a tenth off the worst decision
+// for no more flash (docs/firmware.md, "Sizes").
+#if defined(__OPTIMIZE_SIZE__) && defined(__GNUC__) && !defined(__clang__)
+#define TRIFLOCK_HOT [[gnu::optimize("O2")]]
+#else
+#define TRIFLOCK_HOT
+#endif
 
 namespace triflock::core::detail {
 

@@ -94,6 +94,17 @@ void Neighbours(const PlanMap& m, std::uint32_t k, std::int32_t* out) {
 // target, libgcc's computing in double.)
 Real Truncate(Real x) { return Abs(x) < 16777216.0f ? static_cast<Real>(static_cast<std::int32_t>(x)) : x; }
 
+// The cells' nibbles, words [0, n), rewritten as (word & keep) | set, two
+// words a load and store: 32-bit accesses, which may alias the 16-bit words
+// (PlanMap::words is 4-byte aligned). A search's start and a new grid clear
+// every cell in one decision (docs/onboard.md, "What a decision costs").
+using WordPair [[gnu::may_alias]] = std::uint32_t;
+[[gnu::noinline]] void RewriteCells(std::uint16_t* words, std::uint32_t n, std::uint32_t keep, std::uint32_t set) {
+  auto* pair = reinterpret_cast<WordPair*>(words);
+  for (auto* const end = pair + n / 2u; pair != end; ++pair) *pair = (*pair & keep) | set;
+  if (n & 1u) words[n - 1] = static_cast<std::uint16_t>((words[n - 1] & keep) | set);
+}
+
 // Lays the grid over [lo, hi] with cells of `k` lattice steps, its centres
 // on the UAV's lattice (so it can stand on them); false when it does not fit.
 bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec3 hi, int k) {
@@ -139,8 +150,8 @@ bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec
   m.queue_at = m.ring_at + ring;
   m.queue_cap = m.word_count - m.queue_at;
   m.ring_head = m.ring_count = 0;
-  for (std::uint32_t w = 0; w < nibble_words; ++w) m.words[w] = 0x3333u;  // no distance, nothing marked
-  for (std::uint32_t w = 0; w < visited_words; ++w) m.words[m.visited_at + w] = 0;
+  RewriteCells(m.words, nibble_words, 0, 0x33333333u);  // no distance, nothing marked
+  __builtin_memset(m.words + nibble_words, 0, visited_words * sizeof(std::uint16_t));
   return true;
 }
 
@@ -201,11 +212,9 @@ bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
 
 void ForgetMarks(PlanMap& m) {  // and the suspicions
   m.ring_head = m.ring_count = 0;
-  std::uint16_t* const words = m.words;  // (a store may alias the header: locals)
-  const std::uint32_t nibble_words = m.visited_at;
-  for (std::uint32_t w = 0; w < nibble_words; ++w) words[w] = static_cast<std::uint16_t>(words[w] & 0x3333u);
-  const std::uint32_t presumed_end = m.ring_at;  // the presumed bits end where the ring starts
-  for (std::uint32_t w = m.presumed_at; w < presumed_end; ++w) words[w] = 0;
+  RewriteCells(m.words, m.visited_at, 0x33333333u, 0);
+  // the presumed bits, which end where the ring starts
+  __builtin_memset(m.words + m.presumed_at, 0, (m.ring_at - m.presumed_at) * sizeof(std::uint16_t));
 }
 
 void Mark(PlanMap& m, std::uint32_t k) {
@@ -312,9 +321,7 @@ std::uint32_t CellDistance(const PlanMap& m, std::uint32_t a, std::uint32_t b) {
 void StartSearch(PlanMap& m, std::uint32_t goal, std::uint32_t to, std::uint8_t tier, bool wide) {
   m.tier = tier;
   m.search_wide = wide;
-  std::uint16_t* const words = m.words;  // (a store may alias the header: locals)
-  const std::uint32_t nibble_words = m.visited_at;
-  for (std::uint32_t w = 0; w < nibble_words; ++w) words[w] = static_cast<std::uint16_t>(words[w] | 0x3333u);
+  RewriteCells(m.words, m.visited_at, 0xFFFFFFFFu, 0x33333333u);
   SetNibble(m, goal, 0);  // distance 0, never marked or suspected
   m.words[m.queue_at] = static_cast<std::uint16_t>(goal);
   m.queue_head = 0;
@@ -345,7 +352,7 @@ enum class SearchResult : std::uint8_t { kRunning, kFound, kNoPath, kOverflow };
 // (Out of MapStep: inlined, its registers are saved and restored by every
 // decision of the map, and built for size MapStep's caller grows past the
 // inliner's limits; docs/firmware.md.)
-[[gnu::noinline]] SearchResult RunSearch(PlanMap& m, int budget) {
+TRIFLOCK_HOT [[gnu::noinline]] SearchResult RunSearch(PlanMap& m, int budget) {
   const auto to = static_cast<std::uint32_t>(m.search_to);
   // locals: a store into the words may alias the header's 16-bit fields, so
   // the loop reads none of them
@@ -371,44 +378,6 @@ enum class SearchResult : std::uint8_t { kRunning, kFound, kNoPath, kOverflow };
   // counts as free only in the UAV's own column and the four beside it
   const bool probe = m.tier == 1;
   SearchResult result = SearchResult::kRunning;
-  unsigned label = 0;
-  unsigned longer = 0;  // the label of a queued cell this way is shorter to (4: none, breadth-first)
-  // one neighbour u (at ux, uy) of the cell expanded, `nearer` when u is a
-  // cell nearer `to` (its f is the bucket's): false when the search stops
-  auto visit = [&](std::uint32_t u, std::uint32_t ux, std::uint32_t uy, bool nearer) {
-    const unsigned shift = (u & 3u) * 4u;
-    const unsigned w = words[u >> 2];
-    const unsigned v = (w >> shift) & 0xFu;
-    const unsigned had = v & 3u;
-    // reached before: with g two less (its label one more, mod 3) or the same,
-    // it stays; with g two more (its label two more) this way is shorter
-    // (breadth-first, a cell reached before is never further)
-    if (had != kUnreached && had != longer) return true;
-    const bool blocked = (v & occupied) || (presumed && ((presumed[u >> 4] >> (u & 15u)) & 1u));
-    if (blocked && u != to && !((visited[u >> 4] >> (u & 15u)) & 1u)) {
-      if (!probe || (v & kMarked)) return true;
-      if ((ux > tx ? ux - tx : tx - ux) + (uy > ty ? uy - ty : ty - uy) > 1) return true;
-    }
-    words[u >> 2] = static_cast<std::uint16_t>((w & ~(3u << shift)) | (label << shift));
-    if (u == to && (nearer || wide)) {  // at the least f: no way to it is shorter
-      result = SearchResult::kFound;
-      return false;
-    }
-    if (size >= cap) {
-      result = SearchResult::kOverflow;
-      return false;
-    }
-    if (nearer) {  // the front, the bucket expanded now
-      head = head == 0 ? cap - 1 : head - 1;
-      queue[head] = static_cast<std::uint16_t>(u);
-      ++near;
-    } else {  // the back, the next bucket
-      const std::uint32_t back = head + size;
-      queue[back >= cap ? back - cap : back] = static_cast<std::uint16_t>(u);
-    }
-    ++size;
-    return true;
-  };
   for (; budget > 0; --budget) {
     if (near == 0) {  // the bucket is spent: the next one's f
       if (size == 0) {
@@ -437,15 +406,60 @@ enum class SearchResult : std::uint8_t { kRunning, kFound, kNoPath, kOverflow };
     const unsigned here = (words[k >> 2] >> ((k & 3u) * 4u)) & 3u;
     // queued again at a less g after it was queued at this f: expanded already
     if (here != g % 3u) continue;
-    label = here == 2u ? 0u : here + 1u;
-    longer = wide ? 4u : here;  // g_k + 3, two more than this way's g_k + 1
-    const bool a = !wide;  // (breadth-first, every cell goes to the next bucket)
-    if (x + 1 < nx && !visit(k + 1, x + 1, y, a && x < tx)) break;
-    if (x > 0 && !visit(k - 1, x - 1, y, a && x > tx)) break;
-    if (y + 1 < ny && !visit(k + nx, x, y + 1, a && y < ty)) break;
-    if (y > 0 && !visit(k - nx, x, y - 1, a && y > ty)) break;
-    if (z + 1 < nz && !visit(k + nxy, x, y, a && z < tz)) break;
-    if (z > 0 && !visit(k - nxy, x, y, a && z > tz)) break;
+    const unsigned label = here == 2u ? 0u : here + 1u;
+    const unsigned longer = wide ? 4u : here;  // g_k + 3, two more than this way's g_k + 1
+    // the six neighbours u (at ux, uy) in the order +x, -x, +y, -y, +z, -z; u
+    // is `nearer` `to` when its f is the bucket's (breadth-first: never, every
+    // cell goes to the next bucket). One body in a loop rather than six
+    // copies or calls: the size build's flash and registers
+#if !defined(__OPTIMIZE_SIZE__)
+#pragma GCC unroll 6
+#endif
+    for (unsigned d = 0; d < 6u; ++d) {
+      std::uint32_t u, ux = x, uy = y;
+      bool nearer;
+      switch (d) {
+        case 0: if (x + 1 >= nx) continue; u = k + 1; ux = x + 1; nearer = x < tx; break;
+        case 1: if (x == 0) continue; u = k - 1; ux = x - 1; nearer = x > tx; break;
+        case 2: if (y + 1 >= ny) continue; u = k + nx; uy = y + 1; nearer = y < ty; break;
+        case 3: if (y == 0) continue; u = k - nx; uy = y - 1; nearer = y > ty; break;
+        case 4: if (z + 1 >= nz) continue; u = k + nxy; nearer = z < tz; break;
+        default: if (z == 0) continue; u = k - nxy; nearer = z > tz; break;
+      }
+      nearer = nearer && !wide;
+      const unsigned shift = (u & 3u) * 4u;
+      const unsigned w = words[u >> 2];
+      const unsigned v = (w >> shift) & 0xFu;
+      const unsigned had = v & 3u;
+      // reached before: with g two less (its label one more, mod 3) or the
+      // same, it stays; with g two more (its label two more) this way is
+      // shorter (breadth-first, a cell reached before is never further)
+      if (had != kUnreached && had != longer) continue;
+      const bool blocked = (v & occupied) || (presumed && ((presumed[u >> 4] >> (u & 15u)) & 1u));
+      if (blocked && u != to && !((visited[u >> 4] >> (u & 15u)) & 1u)) {
+        if (!probe || (v & kMarked)) continue;
+        if ((ux > tx ? ux - tx : tx - ux) + (uy > ty ? uy - ty : ty - uy) > 1) continue;
+      }
+      words[u >> 2] = static_cast<std::uint16_t>((w & ~(3u << shift)) | (label << shift));
+      if (u == to && (nearer || wide)) {  // at the least f: no way to it is shorter
+        result = SearchResult::kFound;
+        break;
+      }
+      if (size >= cap) {
+        result = SearchResult::kOverflow;
+        break;
+      }
+      if (nearer) {  // the front, the bucket expanded now
+        head = head == 0 ? cap - 1 : head - 1;
+        queue[head] = static_cast<std::uint16_t>(u);
+        ++near;
+      } else {  // the back, the next bucket
+        const std::uint32_t back = head + size;
+        queue[back >= cap ? back - cap : back] = static_cast<std::uint16_t>(u);
+      }
+      ++size;
+    }
+    if (result != SearchResult::kRunning) break;
   }
   m.queue_head = head;
   m.queue_size = size;
@@ -576,6 +590,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     }
     link.wants = false;
     PlanMap& m = *link.plan;
+    TRIFLOCK_ASSERT((reinterpret_cast<std::uintptr_t>(m.words) & 3u) == 0);  // RewriteCells' pairs
     // a window is laid anew round where the UAV and its goal are now
     if ((m.n[0] == 0 || !m.whole_arena) && !LayOut(params, m, at, goal)) {
       link.rest = kMapRestNever;  // too little memory for any grid: the reactive rules fly

@@ -245,7 +245,9 @@ ReplayResult Replay(const Source& source, std::uint8_t* arena_base, std::size_t 
     if (flags & kFlagMapHandedOver) {  // as the simulator does on the controller's first need
       if (!u.workspace || u.plan) return Bad("map hand-over");
       u.plan = arena.Take<core::PlanMap>(1);
-      std::uint16_t* words = arena.Take<std::uint16_t>(map_words);  // zeroed
+      // zeroed, and 4-byte aligned (PlanMap::words): taken as 32-bit words
+      auto* pairs = arena.Take<std::uint32_t>((std::size_t{map_words} + 1u) / 2u);
+      auto* words = reinterpret_cast<std::uint16_t*>(pairs);
       if (!u.plan || !words) return NoMemory();
       u.plan->words = words;
       u.plan->word_count = map_words;

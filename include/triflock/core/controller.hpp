@@ -120,7 +120,7 @@ struct ReflexMemory {
 // caller-owned 16-bit words; this header is the rest. Both are handed over on
 // first need (ControllerOutput::wants_map, PlanMapLink).
 struct PlanMap {
-  std::uint16_t* words = nullptr;  // caller-owned, zeroed when handed over; null: not yet
+  std::uint16_t* words = nullptr;  // caller-owned, 4-byte aligned, zeroed when handed over; null: not yet
   std::uint32_t word_count = 0;
   float origin[3] = {0, 0, 0};     // m, world frame: the centre of cell (0, 0, 0), on the UAV's lattice
   float cell_m = 0.0f;             // m, a cell's side (a whole number of lattice steps)
