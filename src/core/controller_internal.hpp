@@ -35,7 +35,7 @@
 #endif
 // The planning map's search loop, the most a decision can cost: built for size
 // (-Os) it is still compiled for speed, about a tenth off the worst decision
-// for no more flash (docs/firmware.md, "Sizes").
+// for no more flash (docs/onboard.md, "What a decision costs on the target").
 #if defined(__OPTIMIZE_SIZE__) && defined(__GNUC__) && !defined(__clang__)
 #define TRIFLOCK_HOT [[gnu::optimize("O2")]]
 #else

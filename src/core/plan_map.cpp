@@ -97,7 +97,8 @@ Real Truncate(Real x) { return Abs(x) < 16777216.0f ? static_cast<Real>(static_c
 // The cells' nibbles, words [0, n), rewritten as (word & keep) | set, two
 // words a load and store: 32-bit accesses, which may alias the 16-bit words
 // (PlanMap::words is 4-byte aligned). A search's start and a new grid clear
-// every cell in one decision (docs/onboard.md, "What a decision costs").
+// every cell in one decision (docs/onboard.md, "What a decision costs on the
+// target").
 using WordPair [[gnu::may_alias]] = std::uint32_t;
 [[gnu::noinline]] void RewriteCells(std::uint16_t* words, std::uint32_t n, std::uint32_t keep, std::uint32_t set) {
   auto* pair = reinterpret_cast<WordPair*>(words);
