@@ -8,8 +8,8 @@
 #   tools/sweep-floor.sh [TRIFLOCK_BINARY]     (default build/triflock)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-floor=161          # of 200: the default controller of this commit (EPBHA with planning memory and map; memoryless: 133)
-beacon_floor=170   # of 200 with --set comms.beacon_hz=10 (173 before the climb of docs/algorithm.md §12: three followers left under a ceiling), which must also keep every UAV from touching another
+floor=160          # of 200: the default controller of this commit (EPBHA with planning memory and map; memoryless: 133; 161 before the follower's plate rule of docs/algorithm.md §12, "Retracing": one flight lost to a contact between UAVs, which beacons prevent)
+beacon_floor=171   # of 200 with --set comms.beacon_hz=10 (170 before blocked moves were recorded as readings and the follower's plate rule, docs/algorithm.md §12), which must also keep every UAV from touching another
 bin=${1:-build/triflock}
 work=$(mktemp -d /tmp/triflock-floor.XXXXXX)
 trap 'rm -rf "$work"' EXIT

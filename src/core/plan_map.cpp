@@ -243,6 +243,25 @@ void Suspect(PlanMap& m, std::uint32_t k) {
   }
 }
 
+// Cell k seen occupied along `axis`: marked, and the first time, a column seen
+// from the side suspected (Suspect), a plate seen over or under presumed
+// over the four cells beside it.
+void MarkSeen(PlanMap& m, std::uint32_t k, int axis) {
+  if (!Marked(m, k)) {
+    if (axis != 2) {
+      Suspect(m, k);
+    } else {  // a plate seen over or under: the cells beside it are presumed occupied
+      std::int32_t beside[kDirCount];
+      Neighbours(m, k, beside);
+      for (int b = 0; b < 4; ++b) {
+        const std::int32_t j = beside[b];
+        if (j >= 0 && !Visited(m, static_cast<std::uint32_t>(j))) SetPresumed(m, static_cast<std::uint32_t>(j), true);
+      }
+    }
+  }
+  Mark(m, k);
+}
+
 // Every active reading marks the cell just behind what it saw (the UAV's own
 // cell never: then the next one that way), and one beside the UAV has its
 // column suspected. A reading counts only while the UAV is within a step of
@@ -292,19 +311,7 @@ void MarkReadings(const ControllerParams& params, PlanMap& m, const Perception& 
     std::int32_t k = CellOf(m, at + (s.reading[d] + 0.5f * params.step_m) * UnitOf(dir), false);
     if (k == static_cast<std::int32_t>(own)) k = around[d];
     if (k < 0 || k == static_cast<std::int32_t>(goal) || Visited(m, static_cast<std::uint32_t>(k))) continue;
-    if (!Marked(m, static_cast<std::uint32_t>(k))) {
-      if (AxisOf(dir) != 2) {
-        Suspect(m, static_cast<std::uint32_t>(k));
-      } else {  // a plate seen over or under: the cells beside it are presumed occupied
-        std::int32_t beside[kDirCount];
-        Neighbours(m, static_cast<std::uint32_t>(k), beside);
-        for (int b = 0; b < 4; ++b) {
-          const std::int32_t j = beside[b];
-          if (j >= 0 && !Visited(m, static_cast<std::uint32_t>(j))) SetPresumed(m, static_cast<std::uint32_t>(j), true);
-        }
-      }
-    }
-    Mark(m, static_cast<std::uint32_t>(k));
+    MarkSeen(m, static_cast<std::uint32_t>(k), AxisOf(dir));
   }
 }
 
@@ -659,7 +666,17 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
       }
       m.held = 0;
       SetVisited(m, next, false);
-      Mark(m, next);  // the sensors block the way there
+      // the sensors block the way there. Along x or y: as a side reading
+      // would record it (a UAV held off its cell's centre under a plate, or
+      // against a wall in its own cell, has readings that count for nothing);
+      // up or down: a mark only, as the cells beside may be an opening
+      // (docs/algorithm.md §12, "Search")
+      const std::uint32_t step = next > own ? next - own : own - next;
+      if (step == 1u || step == m.n[0]) {
+        MarkSeen(m, next, 0);
+      } else {
+        Mark(m, next);
+      }
     }
     m.search = kSearchIdle;  // no free way down the field: search again
   }

@@ -150,7 +150,13 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
   // decides here every time)
   if (t->cursor < 0 && (near_leader || WithinSpacing(params, at, slot))) return false;
   const GreedyMoves& greedy = Greedy(params, plane, s, at, slot, moves);
-  const bool free_to_slot = greedy.found || !greedy.any;
+  // a slot over a plate seen overhead, by more than the block distance, is
+  // not reached under it: the trail leads up through the leader's opening (the
+  // margin: another UAV just overhead reads as a plate; docs/algorithm.md §12,
+  // "Retracing")
+  const bool over_plate =
+      PlateOver(params, s, at) && slot.z > at.z + s.reading[static_cast<int>(Dir::kTop)] + params.block_distance_m;
+  const bool free_to_slot = (greedy.found || !greedy.any) && !over_plate;
   if (t->cursor < 0) {
     // the way to the slot has just been blocked (the slot rules would start a
     // maneuver; one under way is left to finish) away from the leader's last places

@@ -365,10 +365,11 @@ TEST(Scenarios, DissolvedFollowersBehindAZigzagReachTheirSlots) {
 
 // Dissolved followers plan with a map of their own (docs/algorithm.md §12):
 // after the team goal, UAVs whose held slots lie behind walls stall there and
-// map as a leader does; the report lists their maps.
+// map as a leader does; the report lists their maps. (settle-x-5's followers
+// did too until a blocked move was recorded as a reading: they now get there
+// without one.)
 TEST(Scenarios, DissolvedFollowersPlanWithAMapOfTheirOwn) {
   EXPECT_FALSE(FollowersWithMaps(FlyTestFlight("long-wall-relay", 9)).empty());
-  EXPECT_FALSE(FollowersWithMaps(FlyTestFlight("settle-x-5", 5)).empty());
 }
 
 // Settling x (docs/algorithm.md §3): a UAV whose YZ search toward its
