@@ -175,7 +175,17 @@ pooled() {
                build, n, traces, quantile(500), quantile(990), worst, n ? total / n : 0 }' "${@:2}"
 }
 pooled Release "${release_logs[@]}"
-pooled "MinSizeRel, LTO" "${size_logs[@]}"
+size_figures=$(pooled "MinSizeRel, LTO" "${size_logs[@]}")
+echo "$size_figures"
+# the budgets a flight build is held to (docs/onboard.md): a decision's median at most 800 and its
+# worst at most 16,800 instructions (1 % of a 168 MHz core at 100 decisions a second), the flight
+# path within 16 KiB of flash (below)
+size_median=$(sed -n 's/.*median \([0-9]*\),.*/\1/p' <<<"$size_figures")
+size_worst=$(sed -n 's/.*worst \([0-9]*\),.*/\1/p' <<<"$size_figures")
+if [ -z "$size_median" ] || [ "$size_median" -gt 800 ] || [ "$size_worst" -gt 16800 ]; then
+  echo "firmware: the size build's decisions exceed their budget (median ${size_median:-?} of 800, worst ${size_worst:-?} of 16800 instructions)" >&2
+  exit 1
+fi
 arm-none-eabi-size "$build/replay.elf" "$release/replay.elf" "$size/replay.elf"
 echo "firmware: the core's objects, Release"
 arm-none-eabi-size -t "$release/libtriflock_core.a" | tail -1
@@ -193,5 +203,9 @@ for firmware in "$size" "$build" "$release"; do
   routines=$((routines - $(arm-none-eabi-nm -S -t d "$firmware/empty_probe.elf" |
     awk '$3 ~ /^[tTwW]$/ && $4 !~ /^_ZZ?N8triflock/ && $4 != "main" { s += $2 } END { print s + 0 }')))
   echo "firmware: the core's flight path adds $added bytes of flash ($firmware; $routines of them library routines)"
+  if [ "$firmware" = "$size" ] && [ "$added" -gt 16384 ]; then
+    echo "firmware: the size build's flight path is over its 16 KiB of flash ($added bytes of 16384)" >&2
+    exit 1
+  fi
 done
 echo "firmware: ok"
