@@ -2,6 +2,7 @@
 // positions its leader sends, and how it retraces them when its way is blocked.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "controller_harness.hpp"
@@ -170,6 +171,46 @@ bool PassesTheWall(double m, int ticks) {
 TEST(Trail, AFollowerBlockedByAWallRetracesTheLeadersWayRoundIt) {
   EXPECT_TRUE(PassesTheWall(1.0, 200));
   EXPECT_TRUE(PassesTheWall(-1.0, 200));
+}
+
+// A plate from z 1.5 to 1.6 over everything but an opening at x -1.3 .. -0.7,
+// the level under it closed by a wall at x 4. The leader, under the plate at
+// first, went back to the opening, up through it and on over the plate; its
+// follower's slot then lies over the plate, ahead, and a greedy move along the
+// underside lowers its cost. A slot over a plate seen overhead counts as
+// blocked (docs/algorithm.md §12, "Retracing"): the follower retraces the
+// trail up through the opening instead of flying on under the plate.
+SensorReadings PlateReadings(Vec3 at) {
+  SensorReadings s;
+  const bool opening = at.x > -1.3 && at.x < -0.7;
+  if (!opening && at.z < 1.5 && 1.5 - at.z <= 0.5) s.range_m[static_cast<int>(Dir::kTop)] = 1.5 - at.z;
+  if (!opening && at.z > 1.6 && at.z - 1.6 <= 0.5) s.range_m[static_cast<int>(Dir::kBottom)] = at.z - 1.6;
+  if (at.z < 1.5 && at.x < 3.9 && 3.9 - at.x <= 0.5) s.range_m[static_cast<int>(Dir::kFront)] = 3.9 - at.x;
+  return s;
+}
+
+TEST(Trail, AFollowerUnderAPlateRetracesTheLeadersWayUpThroughTheOpening) {
+  TrailFollower f(At(0.5, 0, 1.2), At(-0.5, 0, 0));
+  bool over = false;
+  double furthest_under = 0;  // x
+  auto tick = [&](std::vector<Message> inbox) {
+    const Vec3 at = f.uav.state().target;
+    const bool opening = at.x > -1.3 && at.x < -0.7;
+    EXPECT_FALSE(!opening && at.z > 1.4 && at.z < 1.7) << "in the plate at " << at.x << ", " << at.z;
+    if (at.z < 1.5 && !over) furthest_under = std::max(furthest_under, static_cast<double>(at.x));
+    f.uav.Tick(PlateReadings(at), std::move(inbox));
+    over |= f.uav.state().target.z > 1.7;
+  };
+  auto hear = [&](Vec3 leader) { tick({PositionMessage(0, f.sequence++, leader)}); };
+  // the leader flies three times as fast as the follower can, so the follower
+  // is left more than a spacing behind its slot (within one, it keeps to the
+  // slot rules)
+  for (int i = 0; i <= 7; ++i) hear(At(1.0 - 0.3 * i, 0, 1.2));   // back under the plate
+  for (int i = 1; i <= 3; ++i) hear(At(-1.0, 0, 1.2 + 0.3 * i));   // up through the opening
+  for (int i = 1; i <= 24; ++i) hear(At(-1.0 + 0.3 * i, 0, 2.1));  // on over the plate
+  for (int i = 0; i < 300 && !over; ++i) tick({});
+  EXPECT_TRUE(over) << "still under the plate at " << f.uav.state().target.x;
+  EXPECT_LT(furthest_under, 1.5);  // it did not fly on under the plate toward its slot
 }
 
 }  // namespace
