@@ -37,7 +37,7 @@ set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${TRIFLOCK_PORT_LTO})
 # 500 bytes of the flight path's flash (docs/firmware.md, "Sizes"; without link-time optimisation
 # they save nothing there). Given to the link too, where link-time optimisation compiles.
 if(TRIFLOCK_PORT_LTO)
-  set(TRIFLOCK_SIZE_FLAGS -fno-ipa-cp -fno-ipa-sra -fno-tree-ch -fno-move-loop-invariants -fno-code-hoisting
+  set(TRIFLOCK_SIZE_FLAGS -fno-expensive-optimizations -fno-ipa-cp -fno-ipa-sra -fno-tree-ch -fno-move-loop-invariants -fno-code-hoisting
                           -fno-tree-vrp -fno-tree-dominator-opts -fno-tree-pre -fno-reorder-blocks
                           -fno-schedule-insns2 -fno-caller-saves)
   add_compile_options("$<$<CONFIG:MinSizeRel>:${TRIFLOCK_SIZE_FLAGS}>")

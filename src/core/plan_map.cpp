@@ -31,6 +31,7 @@ constexpr std::uint8_t kSearchRunning = 1;  // expanding, kMapBudget cells a dec
 constexpr std::uint8_t kSearchReady = 2;    // the UAV's cell is reached: descend the field
 constexpr std::uint8_t kSearchForget = 3;   // forget the marks, then search anew
 constexpr std::uint8_t kSearchWide = 4;     // search anew breadth-first
+constexpr std::uint8_t kSearchPresume = 5;  // under a plate, boxed: PresumeAhead, then search
 constexpr std::uint8_t kUnreached = 3;
 constexpr std::uint8_t kMarked = 4;
 constexpr std::uint8_t kSuspect = 8;
@@ -260,6 +261,29 @@ void MarkSeen(PlanMap& m, std::uint32_t k, int axis) {
     }
   }
   Mark(m, k);
+}
+
+// Under a plate with the way ahead blocked along `axis`: what blocks it is
+// presumed to close the level under the plate across its width, from the
+// floor up to the UAV's layer (docs/algorithm.md §12, "Under a plate"): the
+// cells ahead of the UAV's, along the other horizontal axis. A lower level
+// closed at its far end is found through the plate, not by sweeping the wall.
+[[gnu::noinline]] void PresumeAhead(PlanMap& m, std::uint32_t own, int axis, bool positive) {
+  const std::uint32_t nx = m.n[0];
+  const std::uint32_t nxy = nx * m.n[1];
+  const std::uint32_t step = axis == 0 ? 1u : nx;    // along the blocked axis
+  const std::uint32_t along = axis == 0 ? nx : 1u;   // along what blocks it
+  const std::uint32_t x = own % nx;
+  const std::uint32_t y = (own / nx) % m.n[1];
+  const std::uint32_t c = axis == 0 ? x : y;
+  if (positive ? c + 1u >= m.n[axis] : c == 0u) return;
+  const std::uint32_t ahead = positive ? own + step : own - step;
+  // from the row's first cell on the floor, a layer at a time, up to the UAV's
+  for (std::uint32_t row = ahead % nxy - (axis == 0 ? y : x) * along; row <= ahead; row += nxy) {
+    for (std::uint32_t i = 0, j = row; i < m.n[1 - axis]; ++i, j += along) {
+      if (!Visited(m, j)) SetPresumed(m, j, true);
+    }
+  }
 }
 
 // Every active reading marks the cell just behind what it saw (the UAV's own
@@ -607,7 +631,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     m.engaged = true;
     m.decisions = 0;
     m.failures = 0;
-    m.search = kSearchIdle;
+    m.search = boxed ? kSearchPresume : kSearchIdle;
     m.tier = boxed ? 2 : 0;
     ResetManeuver(state);
   }
@@ -685,6 +709,15 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // a decision of its own: clearing the distances (and forgetting the marks)
     // costs as much as a budget of expansions
     if (m.search == kSearchForget) ForgetMarks(m);
+    if (m.search == kSearchPresume) {
+      // (not in the decision that laid the grid out: each is a decision's worth)
+      if (m.decisions == 1) {
+        *out = Hover(cls);
+        return true;
+      }
+      const int axis = Abs(goal.x - at.x) > params.step_m && Blocked(s, DirOf(0, goal.x > at.x)) ? 0 : 1;
+      PresumeAhead(m, own, axis, goal[axis] > at[axis]);
+    }
     // (an A* search whose queue overflowed is done again breadth-first)
     StartSearch(m, goal_cell, own, m.tier, m.search == kSearchWide);
     *out = Hover(cls);

@@ -514,6 +514,26 @@ TEST(Scenarios, StalledWithNothingOverheadTheLeaderClimbsFirst) {
   EXPECT_LT(ReadJson(dir / "metrics.json")["time_to_goal_s"].get<double>(), 120.0);
 }
 
+// A ceiling 0.3 m over the leader's cruise altitude whose lower level a wall
+// closes at its far end (docs/algorithm.md §12, "Under a plate"): boxed at that
+// wall, the map presumes it across the plate's width and sweeps the plate for
+// its openings, not the wall for a gap. The leader follows the far wall over
+// less than half the arena's 14 m width, and all three are at their goals by
+// 90 s of 170 (sweeping the wall across the whole width first: 13 m along it,
+// all at their goals at 112 s).
+TEST(Scenarios, UnderAPlateTheWallAheadIsPresumedAcrossItsWidth) {
+  const fs::path dir = FlyTestFlight("far-wall-3", 3);
+  double lo = 1e9, hi = -1e9;  // the leader's y beside the far wall (x 8.7), under the plate (1.8 m)
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 0 && row.x > 8.0 && row.z < 1.8) {
+      lo = std::min(lo, row.y);
+      hi = std::max(hi, row.y);
+    }
+  }
+  EXPECT_LT(hi - lo, 7.0);
+  EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 90.0);
+}
+
 TEST(Scenarios, PartitionMediumPassesOver) {
   ExpectAccomplished("partition-medium", 5);
   const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");
