@@ -29,12 +29,13 @@ endif()
 # another (the size a flight ships: tools/firmware.sh's build-fw-size)
 option(TRIFLOCK_PORT_LTO "link-time optimisation" OFF)
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${TRIFLOCK_PORT_LTO})
-# ... and, built for size so, no interprocedural constant propagation or argument splitting (their
+# ... and, built for size so, none of GCC's "expensive" second passes (common-subexpression elimination
+# again and the like: 368 bytes), no interprocedural constant propagation or argument splitting (their
 # clones of the core's rules cost more flash than they save), no loop-header copying, no hoisting
 # of loop invariants or common code, no value-range or dominator-based jump threading, no partial
 # redundancy elimination (each duplicates code to save a few cycles), no block reordering, no
 # second scheduling pass and no saving of registers around calls (they lengthen the code): about
-# 500 bytes of the flight path's flash (docs/firmware.md, "Sizes"; without link-time optimisation
+# 830 bytes of the flight path's flash (docs/firmware.md, "Sizes"; without link-time optimisation
 # they save nothing there). Given to the link too, where link-time optimisation compiles.
 if(TRIFLOCK_PORT_LTO)
   set(TRIFLOCK_SIZE_FLAGS -fno-expensive-optimizations -fno-ipa-cp -fno-ipa-sra -fno-tree-ch -fno-move-loop-invariants -fno-code-hoisting

@@ -268,7 +268,7 @@ void MarkSeen(PlanMap& m, std::uint32_t k, int axis) {
 // floor up to the UAV's layer (docs/algorithm.md §12, "Under a plate"): the
 // cells ahead of the UAV's, along the other horizontal axis. A lower level
 // closed at its far end is found through the plate, not by sweeping the wall.
-[[gnu::noinline]] void PresumeAhead(PlanMap& m, std::uint32_t own, int axis, bool positive) {
+void PresumeAhead(PlanMap& m, std::uint32_t own, int axis, bool positive) {
   const std::uint32_t nx = m.n[0];
   const std::uint32_t nxy = nx * m.n[1];
   const std::uint32_t step = axis == 0 ? 1u : nx;    // along the blocked axis
@@ -715,6 +715,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
         *out = Hover(cls);
         return true;
       }
+      // the axis WayBlocked found blocked (x first), from the engagement's readings: it has hovered since
       const int axis = Abs(goal.x - at.x) > params.step_m && Blocked(s, DirOf(0, goal.x > at.x)) ? 0 : 1;
       PresumeAhead(m, own, axis, goal[axis] > at[axis]);
     }
