@@ -603,16 +603,21 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // each new altitude or search plane, so a UAV that sweeps a wall from one
     // altitude to the next may never stall by it
     // ... or at once under a plate with the way ahead blocked: the reactive
-    // rules never look for an opening overhead
-    const bool blocked = !state->dissolved && WayBlocked(params, s, at, goal);
+    // rules never look for an opening overhead (after the dissolve too: a
+    // follower left under a plate would sweep the wall ahead to the end)
+    const bool blocked = WayBlocked(params, s, at, goal);
     const bool boxed = blocked && PlateOver(params, s, at);
     if (state->stall < kMapStall && link.since_best < kMapNoBest && !boxed) return false;
-    // a dissolved follower: the map is its last resort, and within a spacing
-    // of its slot it settles by the slot rules (SettleAtSlot)
-    if (!may_prove && (link.since_best < kMapNoBest || WithinSpacing(params, at, goal))) return false;
+    // a dissolved follower: the map is its last resort (but at once under a
+    // plate), and within a spacing of its slot it settles by the slot rules
+    // (SettleAtSlot)
+    if (!may_prove && ((link.since_best < kMapNoBest && !boxed) || WithinSpacing(params, at, goal))) return false;
     // nothing overhead and the way toward the goal blocked: climb first, to see
-    // whether a plate is over the UAV, or the top of what blocks it
-    if (blocked && !s.active[static_cast<int>(Dir::kTop)] && at.z + params.block_distance_m < params.arena_max.z) {
+    // whether a plate is over the UAV, or the top of what blocks it (not into
+    // a neighbour's way: the beacons block it, and the climb would be asked
+    // for again at every decision)
+    if (blocked && !s.active[static_cast<int>(Dir::kTop)] && !Blocked(s, Dir::kTop) &&
+        at.z + params.block_distance_m < params.arena_max.z) {
       *out = Move(Dir::kTop, cls);
       return true;
     }

@@ -534,6 +534,21 @@ TEST(Scenarios, UnderAPlateTheWallAheadIsPresumedAcrossItsWidth) {
   EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 90.0);
 }
 
+// After the dissolve a follower still under the plate meets its far wall on
+// its own: the map takes over at once there too, presumes the wall across the
+// plate's width and finds a way up. UAV 2 spends under 50 s beside the far
+// wall (x 10.4) and all three are at their goals by 170 s of 200 (sweeping the
+// wall instead: 76 s beside it to the end of the flight, never at its goal).
+TEST(Scenarios, AfterTheDissolveTheWallAheadUnderAPlateIsPresumedToo) {
+  const fs::path dir = FlyTestFlight("dissolved-under-plate-3", 3);
+  int beside = 0;  // UAV 2's ticks beside the far wall, under the plate (2.1 m)
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 2 && row.x > 9.6 && row.z < 2.1) ++beside;
+  }
+  EXPECT_LT(beside * 0.02, 50.0);
+  EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 170.0);
+}
+
 TEST(Scenarios, PartitionMediumPassesOver) {
   ExpectAccomplished("partition-medium", 5);
   const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");
