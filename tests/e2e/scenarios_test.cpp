@@ -549,6 +549,14 @@ TEST(Scenarios, AfterTheDissolveTheWallAheadUnderAPlateIsPresumedToo) {
   EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 170.0);
 }
 
+// The map's climb first is not asked for when a neighbour's beacon blocks it:
+// asked for at every decision and turned back every time, a UAV among
+// neighbours settled at their slots hovered to the end of the flight.
+TEST(Scenarios, TheClimbBeforeTheMapIsNotAskedForIntoANeighboursWay) {
+  const fs::path dir = FlyTestFlight("settled-neighbours-100", 100);
+  EXPECT_NE(ReadText(dir / "events.jsonl").find(R"("type":"goal_reached","uav":93,)"), std::string::npos);
+}
+
 TEST(Scenarios, PartitionMediumPassesOver) {
   ExpectAccomplished("partition-medium", 5);
   const auto rows = ReadTrajectory(Flown("partition-medium") / "trajectory.csv");
