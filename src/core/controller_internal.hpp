@@ -424,6 +424,7 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
 inline constexpr std::int32_t kMapStall = 50;        // decisions without progress before the map takes over
 inline constexpr std::int16_t kMapNoBest = 200;      // ... or decisions without flying nearer than ever
 inline constexpr float kMapProgressM = 0.05f;        // m, nearer than ever by at least this
+inline constexpr Real kMapNearSpacings = 3.0f;       // spacings from its slot within which a dissolved follower's map waits
 inline constexpr Real kMapCellM = 0.5f;              // m, a cell's side (rounded to whole lattice steps)
 inline constexpr Real kMapWindowM = 4.0f;            // m, margin of a window round the UAV and its goal
 inline constexpr int kMapBudget = 32;                // cells expanded a decision

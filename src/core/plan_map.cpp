@@ -610,12 +610,15 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     if (state->stall < kMapStall && link.since_best < kMapNoBest && !boxed) return false;
     // a dissolved follower: the map is its last resort, and within a spacing
     // of its slot it settles by the slot rules (SettleAtSlot). Under a plate it
-    // takes the map at once, and climbs first, but only over three spacings
+    // takes the map at once, and climbs first, but only over kMapNearSpacings
     // from its slot: nearer, what is over it may be a neighbour settled at its
     // own slot (a formation's rows are a spacing apart) and what blocks it the
     // obstacle its slot is against, where the slot rules settle it
-    const bool near = Dot(goal - at, goal - at) <= 9.0f * params.spacing_m * params.spacing_m;
-    if (!may_prove && ((link.since_best < kMapNoBest && (!boxed || near)) || WithinSpacing(params, at, goal))) return false;
+    const bool near =
+        Dot(goal - at, goal - at) <= kMapNearSpacings * kMapNearSpacings * params.spacing_m * params.spacing_m;
+    if (!may_prove && ((link.since_best < kMapNoBest && (!boxed || near)) || WithinSpacing(params, at, goal))) {
+      return false;
+    }
     // nothing overhead and the way toward the goal blocked: climb first, to see
     // whether a plate is over the UAV, or the top of what blocks it (not into
     // a neighbour's way: the beacons block it, and the climb would be asked
