@@ -74,9 +74,23 @@ void Repair(const ControllerParams& params, ControllerState* state, Real now) {
     state->stall = 0;
     return;
   }
+  // with planning memory the slot stays where it was, the new leader placed
+  // where the plan puts it from the old one, until its next position: a
+  // leader silent because it is out of radio range is not waited for where the
+  // link was lost (docs/algorithm.md §6); memoryless, the follower hovers until
+  // then (its heartbeats carry none)
+  // (the slot is the old leader's position plus this UAV's slot less the old
+  // leader's, in the plan: the new leader's position is the old one's plus
+  // the new leader's slot less the old one's; the plan's slots are level)
+  if (params.workspace) {
+    const Vec3 shift = params.team_slots[next - first] - params.team_slots[failed - first];
+    TRIFLOCK_ASSERT(shift.z == 0.0f);
+    state->leader_position.x += static_cast<float>(shift.x);
+    state->leader_position.y += static_cast<float>(shift.y);
+  } else {
+    state->has_leader_position = false;
+  }
   state->leader = next;  // SlotOffsetNow: its slot from the team plan
-  // hover until the new leader's next position: its heartbeats carry none
-  state->has_leader_position = false;
   state->leader_sequence = 0;
 }
 

@@ -107,6 +107,55 @@ TEST(Follower, AvoidsObstaclesOnTheWayToItsSlot) {
   EXPECT_NE(f.LastMove(out), Dir::kFront);
 }
 
+// --- out of radio range -----------------------------------------------------------
+
+// UAV 3 follows UAV 1, which follows the team leader 0 (the lattice's left
+// edge). UAV 1 is heard once, moving UAV 3's slot 3 m ahead, then falls silent,
+// and UAV 0 is never heard: out of radio range rather than failed
+// (docs/algorithm.md §6). UAV 3 moves up the plan to UAV 0 and, with planning
+// memory, goes on to the slot it had, the new leader placed where the plan puts
+// it from the old one; memoryless, it hovers where the link was lost.
+struct OutOfRange {
+  FormationLink links[4] = {{-1, Side::kLeft}, {0, Side::kLeft}, {0, Side::kRight}, {1, Side::kLeft}};
+  Vec3 slots[4] = {{0, 0, 0}, kLeftSlot, ToCore(SlotOffset(Side::kRight, 1.0, kPiD / 6)), kLeftSlot + kLeftSlot};
+  ControllerWorkspace workspace;
+  Uav uav;
+  explicit OutOfRange(bool memory) : uav(Uav::Follower(3, 1, Vec3{0, 0, 1} + kLeftSlot, kLeftSlot)) {
+    ControllerParams& p = uav.params();
+    p.links = links;
+    p.team_slots = slots;
+    p.count = 4;
+    p.team_first = 0;
+    if (memory) p.workspace = &workspace;
+  }
+  // hears UAV 1 once, then nothing: the link is lost after the timeout, and
+  // the never-heard UAV 0 a timeout later
+  void Fly(int decisions) {
+    uav.Tick({}, {PositionMessage(1, 1, {3, 0, 1})}, 0.0f);
+    for (int i = 1; i <= decisions; ++i) uav.Tick({}, {}, i <= 2 ? 3.5f * i : 7.0f + 0.02f * i);
+  }
+};
+
+TEST(FollowerOutOfRange, WithPlanningMemoryItGoesOnToTheSlotItHad) {
+  OutOfRange f(true);
+  f.Fly(60);
+  EXPECT_EQ(f.uav.state().leader, 0);  // moved up the plan
+  EXPECT_EQ(f.uav.state().repairs, 1u);
+  const Vec3 slot = Vec3{3, 0, 1} + kLeftSlot;
+  const Vec3 at = f.uav.state().target;
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(at[a], slot[a], f.uav.params().step_m) << a;
+}
+
+TEST(FollowerOutOfRange, MemorylessItHoversWhereTheLinkWasLost) {
+  OutOfRange f(false);
+  f.Fly(60);
+  EXPECT_EQ(f.uav.state().leader, 0);
+  const Vec3 start = Vec3{0, 0, 1} + kLeftSlot;
+  const Vec3 at = f.uav.state().target;
+  EXPECT_LT(Abs(at.x - start.x), 0.15);  // the one step it took before the link was lost
+  EXPECT_EQ(f.uav.Tick({}, {}, 9.0f).mode, Mode::kWait);
+}
+
 // --- layers -------------------------------------------------------------------
 
 // Flies a follower with layer offset `layer` through a passage (left and right
