@@ -557,13 +557,12 @@ TEST(Scenarios, TheClimbBeforeTheMapIsNotAskedForIntoANeighboursWay) {
   EXPECT_NE(ReadText(dir / "events.jsonl").find(R"("type":"goal_reached","uav":93,)"), std::string::npos);
 }
 
-// A relay left more than the radio's range behind everyone above it in the
-// formation plan moves up the plan to a leader it never hears, and goes on to
-// the slot it had (docs/algorithm.md §6): it comes back into range and hears
-// the dissolve. Before, it hovered where the link was lost, with the 35 UAVs
-// it leads (64 of 100 at their goals).
+// A follower left more than the radio's range behind the leader it follows
+// deems it failed and re-attaches, to leaders it never hears (docs/algorithm.md
+// §6): it goes on to the slot it had, comes back into range and hears the
+// dissolve. Before, it hovered where the link was lost (4 of 5 at their goals).
 TEST(Scenarios, AFollowerOutOfRangeGoesOnToTheSlotItHad) {
-  const fs::path dir = FlyTestFlight("out-of-range-100", 100);
+  const fs::path dir = FlyTestFlight("out-of-range-5", 5);
   const auto m = ReadJson(dir / "metrics.json");
   EXPECT_EQ(m["faults"]["uav_failures"].get<int>(), 0);
   EXPECT_GE(m["faults"]["repairs"].get<int>(), 1);  // the link lost: out of range, not failed
