@@ -34,13 +34,14 @@ set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${TRIFLOCK_PORT_LTO})
 # clones of the core's rules cost more flash than they save), no loop-header copying, no hoisting
 # of loop invariants or common code, no value-range or dominator-based jump threading, no partial
 # redundancy elimination (each duplicates code to save a few cycles), no block reordering, no
-# second scheduling pass and no saving of registers around calls (they lengthen the code): about
-# 830 bytes of the flight path's flash (docs/firmware.md, "Sizes"; without link-time optimisation
+# second scheduling pass and no saving of registers around calls (they lengthen the code), no
+# bit-level constant propagation and no pure-function discovery between files (28 bytes): about
+# 860 bytes of the flight path's flash (docs/firmware.md, "Sizes"; without link-time optimisation
 # they save nothing there). Given to the link too, where link-time optimisation compiles.
 if(TRIFLOCK_PORT_LTO)
   set(TRIFLOCK_SIZE_FLAGS -fno-expensive-optimizations -fno-ipa-cp -fno-ipa-sra -fno-tree-ch -fno-move-loop-invariants -fno-code-hoisting
                           -fno-tree-vrp -fno-tree-dominator-opts -fno-tree-pre -fno-reorder-blocks
-                          -fno-schedule-insns2 -fno-caller-saves)
+                          -fno-schedule-insns2 -fno-caller-saves -fno-tree-bit-ccp -fno-ipa-pure-const)
   add_compile_options("$<$<CONFIG:MinSizeRel>:${TRIFLOCK_SIZE_FLAGS}>")
   add_link_options("$<$<CONFIG:MinSizeRel>:${TRIFLOCK_SIZE_FLAGS}>")
 endif()
