@@ -74,14 +74,12 @@ void Repair(const ControllerParams& params, ControllerState* state, Real now) {
     state->stall = 0;
     return;
   }
-  // with planning memory the slot stays where it was, the new leader placed
-  // where the plan puts it from the old one, until its next position: a
-  // leader silent because it is out of radio range is not waited for where the
-  // link was lost (docs/algorithm.md §6); memoryless, the follower hovers until
-  // then (its heartbeats carry none)
-  // (the slot is the old leader's position plus this UAV's slot less the old
-  // leader's, in the plan: the new leader's position is the old one's plus
-  // the new leader's slot less the old one's; the plan's slots are level)
+  // with planning memory the slot stays where it was until the new leader's
+  // next position: the new leader is placed where the plan puts it from the
+  // old one (the old position plus the new leader's slot less the old one's;
+  // the plan's slots are level), so a leader silent because it is out of
+  // radio range is not waited for where the link was lost (docs/algorithm.md
+  // §6); memoryless, the follower hovers until then (its heartbeats carry none)
   if (params.workspace) {
     const Vec3 shift = params.team_slots[next - first] - params.team_slots[failed - first];
     TRIFLOCK_ASSERT(shift.z == 0.0f);
