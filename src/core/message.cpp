@@ -4,6 +4,7 @@
 // Guides and SendBeacons in controller_internal.hpp.
 #include "triflock/core/message.hpp"
 
+#include <bit>
 #include <cstring>
 
 #include "controller_internal.hpp"
@@ -11,12 +12,25 @@
 namespace triflock::core {
 
 namespace {
-void PutU32(std::uint8_t* out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(v >> (8 * i));
+// An unsigned integer in little-endian bytes. (On a little-endian machine,
+// the target's and the host's, those are the value's own: a copy, one
+// unaligned access on the target rather than its bytes shifted one by one.)
+template <class U>
+void PutLE(std::uint8_t* out, U v) {
+  if constexpr (std::endian::native == std::endian::little) {
+    std::memcpy(out, &v, sizeof v);
+  } else {
+    for (unsigned i = 0; i < sizeof v; ++i) out[i] = static_cast<std::uint8_t>(v >> (8 * i));
+  }
 }
-std::uint32_t GetU32(const std::uint8_t* in) {
-  std::uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(in[i]) << (8 * i);
+template <class U>
+U GetLE(const std::uint8_t* in) {
+  U v = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    std::memcpy(&v, in, sizeof v);
+  } else {
+    for (unsigned i = 0; i < sizeof v; ++i) v = static_cast<U>(v | static_cast<U>(in[i]) << (8 * i));
+  }
   return v;
 }
 }  // namespace
@@ -24,14 +38,13 @@ std::uint32_t GetU32(const std::uint8_t* in) {
 std::size_t EncodeMessage(const Message& message, std::uint8_t* out) {
   out[0] = static_cast<std::uint8_t>(message.kind);
   out[1] = message.flags;
-  PutU32(out + 2, message.sender);
-  PutU32(out + 6, message.sequence);
-  out[10] = static_cast<std::uint8_t>(message.waypoint);
-  out[11] = static_cast<std::uint8_t>(message.waypoint >> 8);
+  PutLE(out + 2, message.sender);
+  PutLE(out + 6, message.sequence);
+  PutLE(out + 10, message.waypoint);
   for (int i = 0; i < 3; ++i) {
     std::uint32_t bits = 0;
     std::memcpy(&bits, &message.position[i], sizeof bits);
-    PutU32(out + 12 + 4 * i, bits);
+    PutLE(out + 12 + 4 * i, bits);
   }
   return kMessageBytes;
 }
@@ -46,11 +59,11 @@ bool DecodeMessage(const std::uint8_t* in, std::size_t size, Message* message) {
   Message m;
   m.kind = static_cast<MessageKind>(in[0]);
   m.flags = in[1];
-  m.sender = GetU32(in + 2);
-  m.sequence = GetU32(in + 6);
-  m.waypoint = static_cast<std::uint16_t>(in[10] | (in[11] << 8));
+  m.sender = GetLE<std::uint32_t>(in + 2);
+  m.sequence = GetLE<std::uint32_t>(in + 6);
+  m.waypoint = GetLE<std::uint16_t>(in + 10);
   for (int i = 0; i < 3; ++i) {
-    const std::uint32_t bits = GetU32(in + 12 + 4 * i);
+    const auto bits = GetLE<std::uint32_t>(in + 12 + 4 * i);
     std::memcpy(&m.position[i], &bits, sizeof bits);
   }
   *message = m;
