@@ -109,8 +109,7 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   // slot; they learn of the dissolve once it is there (ControllerStep)
   if (Guides(params, *state) && decision.move && cls == Mode::kCruise &&
       state->maneuver == Maneuver::kNone) {
-    out->send = true;
-    out->message = MakeMessage(params, state, MessageKind::kPosition, state->target);
+    MakeMessage(params, state, MessageKind::kPosition, out);
   }
 }
 
@@ -310,8 +309,7 @@ void ControllerStep(const ControllerParams& params, ControllerState* state, cons
     state->next_heartbeat_s = input.time_s + params.heartbeat_s;
     // a leader announces where it is so its followers have a slot from the start
     if (LeadsTeam(*state) || params.relays) {
-      out.send = true;
-      out.message = MakeMessage(params, state, MessageKind::kPosition, state->target);
+      MakeMessage(params, state, MessageKind::kPosition, &out);
     }
   }
 

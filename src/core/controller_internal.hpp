@@ -466,17 +466,21 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
              Mode cls, bool may_prove, Decision* out);
 
 // ---------------------------------------------------------------- messages
-inline Message MakeMessage(const ControllerParams& params, ControllerState* state, MessageKind kind, Vec3 at) {
-  Message m;
+// Sends a message of `kind` this tick (out->send, out->message), from the
+// coordinate this UAV flies to, state->target. (TRIFLOCK_SMALL: four callers,
+// each with the whole message to write.)
+TRIFLOCK_SMALL void MakeMessage(const ControllerParams& params, ControllerState* state, MessageKind kind,
+                                ControllerOutput* out) {
+  out->send = true;
+  Message& m = out->message;
   m.kind = kind;
   m.sender = static_cast<std::uint32_t>(params.id);
   m.sequence = state->sequence++;
   m.flags = state->root ? kFlagRoot : 0;
   m.waypoint = static_cast<std::uint16_t>(state->waypoint);
-  m.position[0] = static_cast<float>(at.x);
-  m.position[1] = static_cast<float>(at.y);
-  m.position[2] = static_cast<float>(at.z);
-  return m;
+  m.position[0] = static_cast<float>(state->target.x);
+  m.position[1] = static_cast<float>(state->target.y);
+  m.position[2] = static_cast<float>(state->target.z);
 }
 
 // What the inbox changed.
@@ -500,8 +504,7 @@ inline void SendBeacons(const ControllerParams& params, ControllerState* state, 
   // followers behind a lost packet still learn it
   const bool forwards = LeadsTeam(*state) || (params.relays && (state->goal_reached || params.has_individual_goal));
   if (state->dissolved && forwards && now >= state->next_beacon_s && !out->send) {
-    out->send = true;
-    out->message = MakeMessage(params, state, MessageKind::kDissolve, state->target);
+    MakeMessage(params, state, MessageKind::kDissolve, out);
     state->next_beacon_s = now + params.dissolve_repeat_s;
   }
   // heartbeat: a leader that has sent nothing for a while says it is alive
@@ -510,8 +513,7 @@ inline void SendBeacons(const ControllerParams& params, ControllerState* state, 
   if (out->send) {
     state->next_heartbeat_s = now + params.heartbeat_s;
   } else if (leads && !(state->dissolved && forwards) && now >= state->next_heartbeat_s) {
-    out->send = true;
-    out->message = MakeMessage(params, state, MessageKind::kAlive, state->target);
+    MakeMessage(params, state, MessageKind::kAlive, out);
     state->next_heartbeat_s = now + params.heartbeat_s;
   }
 }
