@@ -215,7 +215,8 @@ std::int16_t Steps(Real v, Real step) {
   return static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint32_t>(i) & 0xFFFFu));
 }
 
-bool SamePlace(const std::int16_t* place, const std::int16_t* at) {
+// (TRIFLOCK_SMALL: one copy for remembering a place and for blocking at one)
+TRIFLOCK_SMALL bool SamePlace(const std::int16_t* place, const std::int16_t* at) {
   return place[0] == at[0] && place[1] == at[1] && place[2] == at[2];
 }
 

@@ -199,8 +199,9 @@ struct GreedyMoves {
   Dir best = Dir::kFront;
   Dir best_any = Dir::kFront;
 };
-inline const GreedyMoves& Greedy(const ControllerParams& params, const Plane& plane, const Perception& s, Vec3 at,
-                                 Vec3 goal, GreedyMoves* moves) {
+// (TRIFLOCK_SMALL: Plan, the trail and boundary following ask.)
+TRIFLOCK_SMALL const GreedyMoves& Greedy(const ControllerParams& params, const Plane& plane, const Perception& s,
+                                         Vec3 at, Vec3 goal, GreedyMoves* moves) {
   if (!moves->known) {
     moves->found = GreedyMove(params, plane, s, at, goal, &moves->best, &moves->any, &moves->best_any);
     moves->known = true;
@@ -442,8 +443,8 @@ inline bool PlateOver(const ControllerParams& params, const Perception& s, Vec3 
 
 // The axis move toward `to` that is free and goes furthest (an axis counts
 // while more than half a step of it is left); false when none (the trail and
-// the map fly to points this way).
-inline bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
+// the map fly to points this way; TRIFLOCK_SMALL: one copy for both).
+TRIFLOCK_SMALL bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
   Real longest = 0.5f * params.step_m + kEps;
   bool found = false;
   for (int axis = 0; axis < 3; ++axis) {

@@ -46,8 +46,8 @@ void FlipSide(ControllerState* state) {
 }
 
 // Boundary following turns round: the other side, the opposite heading,
-// once per maneuver (loop detection starts over).
-void TurnRound(ControllerState* state) {
+// once per maneuver (loop detection starts over). (TRIFLOCK_SMALL: two callers.)
+TRIFLOCK_SMALL void TurnRound(ControllerState* state) {
   FlipSide(state);
   state->loop_flipped = true;
   state->loop_power = 1;

@@ -65,7 +65,8 @@ std::int32_t CellOf(const PlanMap& m, Vec3 p, bool clamp) {
   return (index[2] * m.n[1] + index[1]) * m.n[0] + index[0];
 }
 
-Vec3 CentreOf(const PlanMap& m, std::uint32_t k) {
+// The centre of cell k. (TRIFLOCK_SMALL: one copy for the readings, the descent and the marks' report.)
+TRIFLOCK_SMALL Vec3 CentreOf(const PlanMap& m, std::uint32_t k) {
   const std::uint32_t x = k % m.n[0];
   const std::uint32_t y = (k / m.n[0]) % m.n[1];
   const std::uint32_t z = k / (std::uint32_t{m.n[0]} * m.n[1]);
@@ -92,8 +93,10 @@ void Neighbours(const PlanMap& m, std::uint32_t k, std::int32_t* out) {
 
 // x rounded toward zero. (In 32 bits: a float of magnitude 2^24 or more is
 // whole already, and a 64-bit conversion is a software routine on a 32-bit
-// target, libgcc's computing in double.)
-Real Truncate(Real x) { return Abs(x) < 16777216.0f ? static_cast<Real>(static_cast<std::int32_t>(x)) : x; }
+// target, libgcc's computing in double. TRIFLOCK_SMALL: a copy for its two uses.)
+TRIFLOCK_SMALL Real Truncate(Real x) {
+  return Abs(x) < 16777216.0f ? static_cast<Real>(static_cast<std::int32_t>(x)) : x;
+}
 
 // The cells' nibbles, words [0, n), rewritten as (word & keep) | set, two
 // words a load and store: 32-bit accesses, which may alias the 16-bit words
