@@ -14,7 +14,7 @@ using namespace detail;
 
 namespace {
 
-void SetTarget(const ControllerParams& params, ControllerState* state, Vec3 at, Dir d) {
+void SetTarget(const ControllerParams& params, ControllerState* state, const Vec3& at, Dir d) {
   state->origin = at;
   state->target = at + params.step_m * UnitOf(d);
 }
@@ -39,7 +39,7 @@ void UpdateLayer(const ControllerParams& params, ControllerState* state, Phase p
 
 // The goal is reached: the team leader goes on to its next waypoint or
 // dissolves the formation at the last; anyone else holds.
-Decision GoalReached(const ControllerParams& params, ControllerState* state, Real now, Vec3 at) {
+Decision GoalReached(const ControllerParams& params, ControllerState* state, Real now, const Vec3& at) {
   ResetManeuver(state);
   if (LeadsTeam(*state) && !state->dissolved) {
     state->phase = Phase::kXY;  // a new goal starts with the XY search
@@ -115,7 +115,7 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
 
 // m^2, squared distance from p to the way of a neighbour's beacon (the segment
 // from where it was to where it flies)
-Real BeaconDistance2(Vec3 p, const Beacon& b) {
+Real BeaconDistance2(const Vec3& p, const Beacon& b) {
   const Vec3 a = b.position.ToVec3();
   const Vec3 ab = b.target.ToVec3() - a;
   const Vec3 ap = p - a;
@@ -129,7 +129,7 @@ Real BeaconDistance2(Vec3 p, const Beacon& b) {
 // Beacons (docs/algorithm.md §12): a move is blocked when it would end, or pass
 // half-way, nearer than params.separation_m to a neighbour's way and nearer
 // than this UAV is now (moving away is always allowed).
-bool BeaconBlocks(const ControllerParams& params, const ControllerInput& input, Vec3 from, Vec3 to) {
+bool BeaconBlocks(const ControllerParams& params, const ControllerInput& input, const Vec3& from, const Vec3& to) {
   const Real sep2 = params.separation_m * params.separation_m;
   const Vec3 mid = 0.5f * (from + to);
   for (std::int32_t k = 0; k < input.beacon_count; ++k) {

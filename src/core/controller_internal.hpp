@@ -42,6 +42,13 @@
 #define TRIFLOCK_HOT
 #endif
 
+// The decision path passes its vectors (the UAV's coordinate, its goal) by
+// const reference where that measures smaller: by value a vector is three
+// float registers loaded for every call not inlined, and built for size many
+// calls are not (about a kilobyte of flash: docs/firmware.md, "Sizes"). What
+// is passed so is a copy no rule writes during the decision (Decide's `at`
+// and `goal`) or a field the callee only reads.
+
 namespace triflock::core::detail {
 
 inline constexpr Real kHuge = 3e38f;  // no cost yet (float's largest is 3.4e38)
@@ -80,7 +87,7 @@ inline bool InPlane(const Plane& plane, Dir d) { return AxisOf(d) != plane.n; }
 // coordinate: Opposite(UpOf(plane))).
 inline Dir UpOf(const Plane& plane) { return DirOf(plane.n, plane.n == 2); }
 
-TRIFLOCK_SMALL Real PlaneCost(const Plane& plane, Vec3 at, Vec3 goal) {
+TRIFLOCK_SMALL Real PlaneCost(const Plane& plane, const Vec3& at, const Vec3& goal) {
   return plane.wa * Abs(goal[plane.a] - at[plane.a]) + plane.wb * Abs(goal[plane.b] - at[plane.b]);
 }
 
@@ -143,8 +150,8 @@ inline void ResetManeuver(ControllerState* state) {
 
 // The best cost-reducing free in-plane move, in the fixed tie order. Also
 // reports whether any move reduces the cost and the best one ignoring sensors.
-inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const Perception& s, Vec3 at,
-                       Vec3 goal, Dir* best, bool* any_candidate, Dir* best_any) {
+inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const Perception& s, const Vec3& at,
+                       const Vec3& goal, Dir* best, bool* any_candidate, Dir* best_any) {
   // PlaneCost at each in-plane neighbour `at + step * UnitOf(d)`, term by term: a move
   // adds +-step on one in-plane axis and +0 on the others, so only that axis's term
   // changes (the same floats, bit for bit, as PlaneCost of the moved point; every
@@ -201,7 +208,7 @@ struct GreedyMoves {
 };
 // (TRIFLOCK_SMALL: Plan, the trail and boundary following ask.)
 TRIFLOCK_SMALL const GreedyMoves& Greedy(const ControllerParams& params, const Plane& plane, const Perception& s,
-                                         Vec3 at, Vec3 goal, GreedyMoves* moves) {
+                                         const Vec3& at, const Vec3& goal, GreedyMoves* moves) {
   if (!moves->known) {
     moves->found = GreedyMove(params, plane, s, at, goal, &moves->best, &moves->any, &moves->best_any);
     moves->known = true;
@@ -309,17 +316,18 @@ struct ManeuverStep {
 // `cls`: Classify's; `cost`: PlaneCost at `at`; `held`: the held coordinate of
 // the phase, `off_hold`: the UAV is off it; `moves`: the decision's greedy moves (Plan).
 ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                          const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Real cost, Real held,
-                          bool off_hold, GreedyMoves* moves);
+                          const Perception& s, const Vec3& at, const Vec3& goal, bool is_slot, Mode cls, Real cost,
+                          Real held, bool off_hold, GreedyMoves* moves);
 
 // No free move lowers the cost toward the goal: start the maneuver of the
 // obstacle class `cls` against `blocked` (the best move ignoring sensors).
 Decision StartManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                       const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Dir blocked);
+                       const Perception& s, const Vec3& at, const Vec3& goal, bool is_slot, Mode cls, Dir blocked);
 
 // Starts Bug-style boundary following of the obstacle that blocks `blocked`.
 Decision StartFollow(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                     const Perception& s, Vec3 at, Vec3 goal, Dir blocked, Mode mode, bool keep_hit = false);
+                     const Perception& s, const Vec3& at, const Vec3& goal, Dir blocked, Mode mode,
+                     bool keep_hit = false);
 
 // Escape rule: a fixed goal whose YZ search has made no progress for
 // kPlaneStall decisions is searched in the XZ plane (docs/algorithm.md §4).
@@ -418,7 +426,7 @@ void TrailRecord(Trail* t, Vec3 p);
 // (`moves`: the decision's greedy moves toward the slot, Plan's).
 TRIFLOCK_ONCE
 bool TrailStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
-               Vec3 at, Vec3 slot, Mode cls, GreedyMoves* moves, Decision* out);
+               const Vec3& at, const Vec3& slot, Mode cls, GreedyMoves* moves, Decision* out);
 
 // ---------------------------------------------------------------- planning map
 // The planning map (plan_map.cpp, docs/algorithm.md §12), in the UAV's ControllerWorkspace.
@@ -444,7 +452,8 @@ inline bool PlateOver(const ControllerParams& params, const Perception& s, Vec3 
 // The axis move toward `to` that is free and goes furthest (an axis counts
 // while more than half a step of it is left); false when none (the trail and
 // the map fly to points this way; TRIFLOCK_SMALL: one copy for both).
-TRIFLOCK_SMALL bool MoveToward(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 to, Dir* dir) {
+TRIFLOCK_SMALL bool MoveToward(const ControllerParams& params, const Perception& s, const Vec3& at, const Vec3& to,
+                               Dir* dir) {
   Real longest = 0.5f * params.step_m + kEps;
   bool found = false;
   for (int axis = 0; axis < 3; ++axis) {
@@ -463,8 +472,8 @@ TRIFLOCK_SMALL bool MoveToward(const ControllerParams& params, const Perception&
 // decision (*out), false when the reactive rules do.
 // `may_prove`: a failed search may prove the goal unreachable (not a
 // follower's slot, which may lie in or against an obstacle: SettleAtSlot).
-bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,
-             Mode cls, bool may_prove, Decision* out);
+bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, const Vec3& at,
+             const Vec3& goal, Mode cls, bool may_prove, Decision* out);
 
 // ---------------------------------------------------------------- messages
 // Sends a message of `kind` this tick (out->send, out->message), from the

@@ -127,7 +127,7 @@ Decision FollowStep(const ControllerParams& params, ControllerState* state, cons
 
 // climb (medium): leave the plane until the blocked direction is free, then cross
 Decision ClimbStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
-                   Vec3 at, Vec3 goal) {
+                   const Vec3& at, const Vec3& goal) {
   const Dir climb = UpOf(plane);
   const bool high_enough = plane.n != 2 || at.z >= state->climb_min_z - kEps;
   if (!Blocked(s, state->blocked) && high_enough) {
@@ -146,7 +146,7 @@ Decision ClimbStep(const ControllerParams& params, ControllerState* state, const
 
 // cross (medium): above the obstacle while it is seen below, one sensor range beyond
 ManeuverStep CrossStep(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                       const Perception& s, Vec3 at, Vec3 goal) {
+                       const Perception& s, const Vec3& at, const Vec3& goal) {
   const Dir climb = UpOf(plane);
   const Dir back_down = Opposite(climb);  // toward the held coordinate
   if (Active(s, back_down)) {
@@ -169,7 +169,7 @@ ManeuverStep CrossStep(const ControllerParams& params, ControllerState* state, c
 
 // back out (hard): diagonally out of the pocket, then over its lid or round it
 Decision BackOutStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
-                     Vec3 at, Vec3 goal, Mode cls) {
+                     const Vec3& at, const Vec3& goal, Mode cls) {
   // out of the pocket once nothing in the plane is seen any more (a lower
   // altitude that only hides the lid does not count)
   if ((cls == Mode::kCruise && state->counter >= 2) || state->counter >= kMaxBackOutSteps) {
@@ -206,7 +206,7 @@ Decision BackOutStep(const ControllerParams& params, ControllerState* state, con
 // a hanging slab, over a partition the climb could not pass). True when the
 // maneuver ends for the new altitude.
 bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                                const Perception& s, Vec3 at) {
+                                const Perception& s, const Vec3& at) {
   const Dir d = state->heading;
   if (!Blocked(s, d) || AxisOf(d) == plane.n) return false;
   const int axis = AxisOf(d);
@@ -243,8 +243,8 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
 // following: the rules that end it, turn it round or hand over to a climb
 // (docs/algorithm.md §4 "No livelock", §5 "The other way round"), then a step
 ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                            const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Real cost, Real held,
-                            bool off_hold, GreedyMoves* moves) {
+                            const Perception& s, const Vec3& at, const Vec3& goal, bool is_slot, Mode cls, Real cost,
+                            Real held, bool off_hold, GreedyMoves* moves) {
   const GreedyMoves& greedy = Greedy(params, plane, s, at, goal, moves);
   if ((greedy.found && cost < PlaneCost(plane, state->hit_point, goal) - kEps) || !greedy.any) {
     ResetManeuver(state);  // closer than where the obstacle was met: leave it
@@ -326,7 +326,7 @@ ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* sta
 }  // namespace
 
 Decision StartFollow(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                     const Perception& s, Vec3 at, Vec3 goal, Dir blocked, Mode mode, bool keep_hit) {
+                     const Perception& s, const Vec3& at, const Vec3& goal, Dir blocked, Mode mode, bool keep_hit) {
   // side-step toward the goal's side; a follower turns toward its leader's
   // side first: the leader got through, so its side is known to be open
   const int axis = AxisOf(Rotate(plane, blocked, 1));
@@ -369,8 +369,8 @@ Decision StartFollow(const ControllerParams& params, ControllerState* state, con
 }
 
 ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                          const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Real cost, Real held,
-                          bool off_hold, GreedyMoves* moves) {
+                          const Perception& s, const Vec3& at, const Vec3& goal, bool is_slot, Mode cls, Real cost,
+                          Real held, bool off_hold, GreedyMoves* moves) {
   switch (state->maneuver) {
     case Maneuver::kClimb: return {false, ClimbStep(params, state, plane, s, at, goal)};
     case Maneuver::kCross: return CrossStep(params, state, plane, s, at, goal);
@@ -384,7 +384,7 @@ ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state
 }
 
 Decision StartManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
-                       const Perception& s, Vec3 at, Vec3 goal, bool is_slot, Mode cls, Dir blocked) {
+                       const Perception& s, const Vec3& at, const Vec3& goal, bool is_slot, Mode cls, Dir blocked) {
   switch (cls) {
     case Mode::kAvoidMedium: {
       // pass over (climb) when the way out of the plane is open, else go round

@@ -112,7 +112,7 @@ using WordPair [[gnu::may_alias]] = std::uint32_t;
 
 // Lays the grid over [lo, hi] with cells of `k` lattice steps, its centres
 // on the UAV's lattice (so it can stand on them); false when it does not fit.
-bool TryLayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 lo, Vec3 hi, int k) {
+bool TryLayOut(const ControllerParams& params, PlanMap& m, const Vec3& at, const Vec3& lo, const Vec3& hi, int k) {
   m.goal_cell = -1;  // (a new grid: the goal's cell is found again)
   m.free_dirs = 0;   // (and no neighbour is known seen free)
   const Real c = static_cast<Real>(k) * params.step_m;
@@ -182,7 +182,7 @@ void ClearBits(PlanMap& m, std::uint32_t k, std::uint8_t bits) {
 // The grid: the whole arena in kMapCellM cells if it fits (up to twice as
 // large), else a window round the UAV and its goal in the same cells; false
 // when neither fits. Cell centres keep clearance + step from the arena's faces.
-bool LayOut(const ControllerParams& params, PlanMap& m, Vec3 at, Vec3 goal) {
+bool LayOut(const ControllerParams& params, PlanMap& m, const Vec3& at, const Vec3& goal) {
   const Real face = params.clearance_m + params.step_m;
   const Vec3 lo = params.arena_min + Vec3{face, face, face};
   const Vec3 hi = params.arena_max - Vec3{face, face, face};
@@ -541,7 +541,7 @@ bool WayBlocked(const ControllerParams& params, const Perception& s, Vec3 at, Ve
          (Abs(goal.y - at.y) > params.step_m && Blocked(s, DirOf(1, goal.y > at.y)));
 }
 
-bool OnCentre(const ControllerParams& params, Vec3 at, Vec3 p) {
+bool OnCentre(const ControllerParams& params, const Vec3& at, const Vec3& p) {
   for (int a = 0; a < 3; ++a) {
     if (Abs(p[a] - at[a]) > 0.5f * params.step_m + kEps) return false;
   }
@@ -569,8 +569,8 @@ void Disengage(ControllerState* state, PlanMapLink& link, std::int16_t rest, boo
 
 }  // namespace
 
-bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, Vec3 at, Vec3 goal,
-             Mode cls, bool may_prove, Decision* out) {
+bool MapStep(const ControllerParams& params, ControllerState* state, const Perception& s, const Vec3& at,
+             const Vec3& goal, Mode cls, bool may_prove, Decision* out) {
   PlanMapLink& link = params.workspace->map;
   if (link.plan && link.plan->unreachable) {
     *out = Hover(Mode::kWait);

@@ -31,7 +31,7 @@ Real Distance2(Vec3 a, Vec3 b) {
 // every axis, or within a step where the sensors block the last move (the
 // leader's lattice is offset from this UAV's, and the leader may have stood
 // nearer an obstacle than this UAV's clearance lets it).
-bool OnPoint(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 p) {
+bool OnPoint(const ControllerParams& params, const Perception& s, const Vec3& at, const Vec3& p) {
   for (int axis = 0; axis < 3; ++axis) {
     const Real left = p[axis] - at[axis];
     if (Abs(left) <= 0.5f * params.step_m + kEps) continue;
@@ -43,7 +43,7 @@ bool OnPoint(const ControllerParams& params, const Perception& s, Vec3 at, Vec3 
 
 // The position to retrace from: the nearest one whose main direction from
 // here the sensors do not see blocked (the nearest of all when every one is).
-std::int16_t Engage(const Trail& t, const Perception& s, Vec3 at) {
+std::int16_t Engage(const Trail& t, const Perception& s, const Vec3& at) {
   Real best = kHuge;
   std::int16_t pick = 0;
   for (int k = 0; k + 1 < t.count; ++k) {
@@ -141,7 +141,7 @@ void TrailRecord(Trail* t, Vec3 p) {
 
 TRIFLOCK_ONCE
 bool TrailStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
-               Vec3 at, Vec3 slot, Mode cls, GreedyMoves* moves, Decision* out) {
+               const Vec3& at, const Vec3& slot, Mode cls, GreedyMoves* moves, Decision* out) {
   Trail* t = &params.workspace->trail;
   if (t->count < 2 || (t->cursor < 0 && t->retraced)) return false;
   const Vec3 newest = TrailPoint(*t, t->count - 1);
