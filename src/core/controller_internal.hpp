@@ -443,8 +443,8 @@ inline constexpr std::uint32_t kMapMaxDecisions = 6000;  // decisions one engage
 inline constexpr std::int16_t kMapHold = 25;          // decisions to wait for a cell flown through to clear
 
 // Something seen overhead that is not the arena's top face: a plate
-// (docs/algorithm.md §12, "Under a plate").
-inline bool PlateOver(const ControllerParams& params, const Perception& s, Vec3 at) {
+// (docs/algorithm.md §12, "Under a plate"). (TRIFLOCK_SMALL: the trail and the map ask.)
+TRIFLOCK_SMALL bool PlateOver(const ControllerParams& params, const Perception& s, const Vec3& at) {
   const int top = static_cast<int>(Dir::kTop);
   return s.active[top] && at.z + s.reading[top] < params.arena_max.z - params.step_m;
 }

@@ -40,7 +40,8 @@ std::int16_t StepsFor(Real distance_m, Real step_m) {
 }
 
 // Boundary following goes on along the other side: the opposite heading.
-void FlipSide(ControllerState* state) {
+// (TRIFLOCK_SMALL: two callers.)
+TRIFLOCK_SMALL void FlipSide(ControllerState* state) {
   state->side = static_cast<std::int8_t>(-state->side);
   state->heading = Opposite(state->heading);
 }

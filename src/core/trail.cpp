@@ -62,7 +62,8 @@ std::int16_t Engage(const Trail& t, const Perception& s, const Vec3& at) {
   return pick;
 }
 
-void Leave(ControllerState* state, Trail* t, Vec3 at) {
+// The retrace ends here. (TRIFLOCK_SMALL: its three ways out.)
+TRIFLOCK_SMALL void Leave(ControllerState* state, Trail* t, const Vec3& at) {
   t->cursor = -1;
   t->blocked = 0;
   t->retraced = true;
