@@ -148,6 +148,14 @@ inline void ResetManeuver(ControllerState* state) {
   state->pre_turn = 0;
 }
 
+// Ends the maneuver in progress and starts the progress count of the
+// no-livelock rule afresh from `best_cost` (docs/algorithm.md §4).
+TRIFLOCK_SMALL void StartOver(ControllerState* state, Real best_cost) {
+  ResetManeuver(state);
+  state->best_cost = best_cost;
+  state->stall = 0;
+}
+
 // The best cost-reducing free in-plane move, in the fixed tie order. Also
 // reports whether any move reduces the cost and the best one ignoring sensors.
 inline bool GreedyMove(const ControllerParams& params, const Plane& plane, const Perception& s, const Vec3& at,

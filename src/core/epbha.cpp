@@ -229,15 +229,13 @@ bool BlockedWholeAtThisAltitude(const ControllerParams& params, ControllerState*
   const bool lowest = !layers.lowest_tried;
   (lowest ? layers.lowest_tried : layers.highest_tried) = true;
   layers.face_met = false;
-  ResetManeuver(state);
+  StartOver(state, kHuge);
   // the lowest (highest) altitude at which the floor (the arena's ceiling) is
   // out of the sensors' range, so that it does not make every obstacle met
   // there one of class hard; what stands on the floor below it the sensors
   // block as usual
   const Real margin = params.sensor_range_m + params.step_m;
   state->hold_z = lowest ? params.arena_min.z + margin : params.arena_max.z - margin;
-  state->best_cost = kHuge;
-  state->stall = 0;
   return true;
 }
 
@@ -262,9 +260,7 @@ ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* sta
     }
     const Vec3 away = at - state->hit_point;
     if (Dot(away, away) > 16.0f * params.spacing_m * params.spacing_m) {
-      ResetManeuver(state);
-      state->best_cost = cost;
-      state->stall = 0;
+      StartOver(state, cost);
       return {true, {}};
     }
   }
@@ -288,9 +284,7 @@ ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* sta
       TurnRound(state);
       state->hit_point = at;
     } else {
-      ResetManeuver(state);
-      state->best_cost = cost;
-      state->stall = 0;
+      StartOver(state, cost);
       return {true, {}};
     }
   } else if (++state->loop_steps >= state->loop_power) {
@@ -428,11 +422,9 @@ Decision StartPlaneFallback(ControllerState* state, Vec3 at) {
   // kPlaneStall decisions: the way on is out of the plane (e.g. a ceiling over
   // the goal's x with its opening elsewhere in x); search the XZ plane
   // through this y instead (it lasts while it avoids or gets closer)
-  ResetManeuver(state);
+  StartOver(state, kHuge);
   state->phase = Phase::kXZ;
   state->hold_x = at.y;
-  state->best_cost = kHuge;
-  state->stall = 0;
   return Hover(Mode::kAvoidHard);
 }
 

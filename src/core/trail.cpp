@@ -71,9 +71,7 @@ TRIFLOCK_SMALL void Leave(ControllerState* state, Trail* t, const Vec3& at) {
   // the memoryless rules go on from where the trail left this UAV
   state->hold_z = at.z;
   state->hold_x = at.x;
-  state->best_cost = kHuge;
-  state->stall = 0;
-  ResetManeuver(state);
+  StartOver(state, kHuge);
 }
 
 }  // namespace
