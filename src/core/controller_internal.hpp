@@ -332,7 +332,8 @@ ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state
 Decision StartManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
                        const Perception& s, const Vec3& at, const Vec3& goal, bool is_slot, Mode cls, Dir blocked);
 
-// Starts Bug-style boundary following of the obstacle that blocks `blocked`.
+// Starts Bug-style boundary following of the obstacle that blocks `blocked`,
+// a maneuver of the obstacle class `mode` (AvoidClass's: cruise follows as easy).
 Decision StartFollow(const ControllerParams& params, ControllerState* state, const Plane& plane,
                      const Perception& s, const Vec3& at, const Vec3& goal, Dir blocked, Mode mode,
                      bool keep_hit = false);

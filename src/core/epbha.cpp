@@ -126,46 +126,42 @@ Decision FollowStep(const ControllerParams& params, ControllerState* state, cons
   return Move(h, mode);
 }
 
-// climb (medium): leave the plane until the blocked direction is free, then cross
-Decision ClimbStep(const ControllerParams& params, ControllerState* state, const Plane& plane, const Perception& s,
-                   const Vec3& at, const Vec3& goal) {
-  const Dir climb = UpOf(plane);
-  const bool high_enough = plane.n != 2 || at.z >= state->climb_min_z - kEps;
-  if (!Blocked(s, state->blocked) && high_enough) {
-    state->maneuver = Maneuver::kCross;
-    state->heading = state->blocked;
-    state->commit = StepsFor(params.sensor_range_m, params.step_m);
-    return Move(state->heading, state->maneuver_mode);
-  }
-  if (!Blocked(s, climb) && state->counter < kMaxClimbSteps) {
-    ++state->counter;
-    return Move(climb, state->maneuver_mode);
-  }
-  state->climb_failed = true;  // no way over
-  return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidMedium, true);
-}
-
-// cross (medium): above the obstacle while it is seen below, one sensor range beyond
-ManeuverStep CrossStep(const ControllerParams& params, ControllerState* state, const Plane& plane,
+// climb (medium): leave the plane until the blocked direction is free, then
+// cross: above the obstacle while it is seen below, one sensor range beyond;
+// either climbs on while the way is blocked, and goes round when it cannot
+ManeuverStep ClimbStep(const ControllerParams& params, ControllerState* state, const Plane& plane,
                        const Perception& s, const Vec3& at, const Vec3& goal) {
   const Dir climb = UpOf(plane);
-  const Dir back_down = Opposite(climb);  // toward the held coordinate
-  if (Active(s, back_down)) {
-    state->commit = StepsFor(params.sensor_range_m, params.step_m);  // still above the obstacle
-  } else if (state->commit > 0) {
-    --state->commit;
+  const bool crossing = state->maneuver == Maneuver::kCross;
+  if (crossing) {
+    const Dir back_down = Opposite(climb);  // toward the held coordinate
+    if (Active(s, back_down)) {
+      state->commit = StepsFor(params.sensor_range_m, params.step_m);  // still above the obstacle
+    } else if (state->commit > 0) {
+      --state->commit;
+    }
+    if (state->commit <= 0) {
+      ResetManeuver(state);
+      return {true, {}};  // crossed: plan normally, which returns to the held coordinate
+    }
+    if (!Blocked(s, state->heading)) return {false, Move(state->heading, Mode::kAvoidMedium)};
+  } else {
+    const bool high_enough = plane.n != 2 || at.z >= state->climb_min_z - kEps;
+    if (!Blocked(s, state->blocked) && high_enough) {
+      state->maneuver = Maneuver::kCross;
+      state->heading = state->blocked;
+      state->commit = StepsFor(params.sensor_range_m, params.step_m);
+      return {false, Move(state->heading, state->maneuver_mode)};
+    }
   }
-  if (state->commit <= 0) {
-    ResetManeuver(state);
-    return {true, {}};  // crossed: plan normally, which returns to the held coordinate
-  }
-  if (!Blocked(s, state->heading)) return {false, Move(state->heading, Mode::kAvoidMedium)};
   if (!Blocked(s, climb) && state->counter < kMaxClimbSteps) {
     state->maneuver = Maneuver::kClimb;
     ++state->counter;
-    return {false, Move(climb, Mode::kAvoidMedium)};
+    return {false, Move(climb, crossing ? Mode::kAvoidMedium : state->maneuver_mode)};
   }
-  return {false, StartFollow(params, state, plane, s, at, goal, state->heading, Mode::kAvoidMedium, true)};
+  if (!crossing) state->climb_failed = true;  // no way over
+  return {false, StartFollow(params, state, plane, s, at, goal, crossing ? state->heading : state->blocked,
+                             Mode::kAvoidMedium, true)};
 }
 
 // back out (hard): diagonally out of the pocket, then over its lid or round it
@@ -175,27 +171,27 @@ Decision BackOutStep(const ControllerParams& params, ControllerState* state, con
   // altitude that only hides the lid does not count)
   if ((cls == Mode::kCruise && state->counter >= 2) || state->counter >= kMaxBackOutSteps) {
     // out: pass over the box (above its lid) when the way up is open,
-    // else go round it
+    // else go round it (below)
     const Dir up = UpOf(plane);
     if (plane.n == 2 && !Blocked(s, up)) {
       state->maneuver = Maneuver::kClimb;
       state->counter = 1;
       return Move(up, Mode::kAvoidHard);
     }
-    return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard, true);
-  }
-  // diagonal: alternate backward with sideways (toward the goal's side
-  // first) or, when both sides are closed, downward (the plane's negative
-  // normal: -z in XY)
-  const bool even = (state->counter & 1) == 0;
-  ++state->counter;
-  const Dir back = Opposite(state->blocked);
-  const Dir side = state->heading;
-  const Dir down = DirOf(plane.n, false);
-  const Dir order[4] = {even ? back : side, even ? side : Opposite(side), even ? Opposite(side) : down,
-                        even ? down : back};
-  for (const Dir d : order) {
-    if (!Blocked(s, d) && d != state->blocked) return Move(d, Mode::kAvoidHard);
+  } else {
+    // diagonal: alternate backward with sideways (toward the goal's side
+    // first) or, when both sides are closed, downward (the plane's negative
+    // normal: -z in XY); boxed in, go round (below)
+    const bool even = (state->counter & 1) == 0;
+    ++state->counter;
+    const Dir back = Opposite(state->blocked);
+    const Dir side = state->heading;
+    const Dir down = DirOf(plane.n, false);
+    const Dir order[4] = {even ? back : side, even ? side : Opposite(side), even ? Opposite(side) : down,
+                          even ? down : back};
+    for (const Dir d : order) {
+      if (!Blocked(s, d) && d != state->blocked) return Move(d, Mode::kAvoidHard);
+    }
   }
   return StartFollow(params, state, plane, s, at, goal, state->blocked, Mode::kAvoidHard, true);
 }
@@ -367,8 +363,8 @@ ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state
                           const Perception& s, const Vec3& at, const Vec3& goal, bool is_slot, Mode cls, Real cost,
                           Real held, bool off_hold, GreedyMoves* moves) {
   switch (state->maneuver) {
-    case Maneuver::kClimb: return {false, ClimbStep(params, state, plane, s, at, goal)};
-    case Maneuver::kCross: return CrossStep(params, state, plane, s, at, goal);
+    case Maneuver::kClimb:
+    case Maneuver::kCross: return ClimbStep(params, state, plane, s, at, goal);
     case Maneuver::kBackOut: return {false, BackOutStep(params, state, plane, s, at, goal, cls)};
     case Maneuver::kFollow:
       return FollowManeuver(params, state, plane, s, at, goal, is_slot, cls, cost, held, off_hold, moves);
@@ -380,41 +376,34 @@ ManeuverStep StepManeuver(const ControllerParams& params, ControllerState* state
 
 Decision StartManeuver(const ControllerParams& params, ControllerState* state, const Plane& plane,
                        const Perception& s, const Vec3& at, const Vec3& goal, bool is_slot, Mode cls, Dir blocked) {
-  switch (cls) {
-    case Mode::kAvoidMedium: {
-      // pass over (climb) when the way out of the plane is open, else go round
-      if (!Blocked(s, UpOf(plane))) {
-        state->blocked = blocked;
-        state->hit_point = at;
-        return StartClimb(state, plane, at);
-      }
-      return StartFollow(params, state, plane, s, at, goal, blocked, Mode::kAvoidMedium);
-    }
-    case Mode::kAvoidHard: {
-      state->maneuver = Maneuver::kBackOut;
-      state->maneuver_mode = Mode::kAvoidHard;
-      state->blocked = blocked;
-      state->hit_point = at;
-      state->counter = 0;
-      // passing over afterwards must clear the lid seen now
-      const int top = static_cast<int>(Dir::kTop);
-      state->climb_min_z = s.active[top] ? at.z + s.reading[top] + params.block_distance_m : at.z;
-      // the sideways part of the diagonal goes toward the goal's side
-      const int axis = AxisOf(Rotate(plane, blocked, 1));
-      state->heading = DirOf(axis, goal[axis] - at[axis] >= 0.0f);
-      if (Blocked(s, state->heading)) state->heading = Opposite(state->heading);
-      // the back-out's first step, as Plan would take it now that it runs
-      // (only the settling of a dissolved follower comes first)
-      if (MaySettle(*state, is_slot) && SettleAtSlot(params, state, at, goal)) return Hover(Mode::kDone);
-      return BackOutStep(params, state, plane, s, at, goal, cls);
-    }
-    case Mode::kCruise:
-    case Mode::kAvoidEasy:
-      return StartFollow(params, state, plane, s, at, goal, blocked, Mode::kAvoidEasy);
-    default:
-      TRIFLOCK_ASSERT(false);  // Classify gives only the four classes
-      return StartFollow(params, state, plane, s, at, goal, blocked, Mode::kAvoidEasy);
+  if (cls == Mode::kAvoidHard) {
+    state->maneuver = Maneuver::kBackOut;
+    state->maneuver_mode = Mode::kAvoidHard;
+    state->blocked = blocked;
+    state->hit_point = at;
+    state->counter = 0;
+    // passing over afterwards must clear the lid seen now
+    const int top = static_cast<int>(Dir::kTop);
+    state->climb_min_z = s.active[top] ? at.z + s.reading[top] + params.block_distance_m : at.z;
+    // the sideways part of the diagonal goes toward the goal's side
+    const int axis = AxisOf(Rotate(plane, blocked, 1));
+    state->heading = DirOf(axis, goal[axis] - at[axis] >= 0.0f);
+    if (Blocked(s, state->heading)) state->heading = Opposite(state->heading);
+    // the back-out's first step, as Plan would take it now that it runs
+    // (only the settling of a dissolved follower comes first)
+    if (MaySettle(*state, is_slot) && SettleAtSlot(params, state, at, goal)) return Hover(Mode::kDone);
+    return BackOutStep(params, state, plane, s, at, goal, cls);
   }
+  // (Classify gives only the four classes)
+  TRIFLOCK_ASSERT(cls == Mode::kCruise || cls == Mode::kAvoidEasy || cls == Mode::kAvoidMedium);
+  // medium: pass over (climb) when the way out of the plane is open, else go round
+  if (cls == Mode::kAvoidMedium && !Blocked(s, UpOf(plane))) {
+    state->blocked = blocked;
+    state->hit_point = at;
+    return StartClimb(state, plane, at);
+  }
+  // go round: boundary following, as easy (cruise) or medium (StartFollow's AvoidClass)
+  return StartFollow(params, state, plane, s, at, goal, blocked, cls);
 }
 
 Decision StartPlaneFallback(ControllerState* state, Vec3 at) {

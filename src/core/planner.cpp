@@ -69,7 +69,7 @@ Decision Plan(const ControllerParams& params, ControllerState* state, const Plan
     state->best_cost = cost;
     // (no move lowers the cost at all: the lattice point nearest the goal,
     // below; there is no blocked direction of the plane to follow from)
-    if (greedy.any) return StartFollow(params, state, plane, s, at, goal, greedy.best_any, AvoidClass(cls));
+    if (greedy.any) return StartFollow(params, state, plane, s, at, goal, greedy.best_any, cls);
   }
   if (greedy.found) return Move(greedy.best, state->layered ? Mode::kLayered : cls);
   if (!greedy.any) return Hover(Mode::kWait);  // the lattice's closest point to the goal
