@@ -249,24 +249,25 @@ ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* sta
   // error, and the slot moves on with the leader anyway. Nor does a
   // follower follow anything (two followers following each other drift
   // off together) farther than four spacings from where it began.
-  if (is_slot && !state->dissolved) {
-    if (WithinSpacing(params, at, goal)) {
-      ResetManeuver(state);
-      return {false, Hover(Mode::kWait)};
-    }
-    const Vec3 away = at - state->hit_point;
-    if (Dot(away, away) > 16.0f * params.spacing_m * params.spacing_m) {
-      StartOver(state, cost);
-      return {true, {}};
-    }
-  }
-  // after the dissolve a follower's slot is fixed: one that has followed
+  // After the dissolve a follower's slot is fixed: one that has followed
   // an obstacle more than eight spacings from where it met it without
   // getting closer has likely taken the long way round (toward a dead end
   // or along the arena's faces); it turns and tries the other way, once
-  if (is_slot && state->dissolved && !state->loop_flipped) {
+  if (is_slot && !state->dissolved && WithinSpacing(params, at, goal)) {
+    ResetManeuver(state);
+    return {false, Hover(Mode::kWait)};
+  }
+  if (is_slot && (!state->dissolved || !state->loop_flipped)) {
     const Vec3 away = at - state->hit_point;
-    if (Dot(away, away) > 64.0f * params.spacing_m * params.spacing_m) TurnRound(state);
+    const Real spacings = state->dissolved ? 64.0f : 16.0f;  // (squared)
+    if (Dot(away, away) > spacings * params.spacing_m * params.spacing_m) {
+      if (state->dissolved) {
+        TurnRound(state);
+      } else {
+        StartOver(state, cost);
+        return {true, {}};
+      }
+    }
   }
   // a closed loop without getting closer (Brent's cycle detection, O(1)
   // memory): the obstacle has been circled, or it moves with us (another

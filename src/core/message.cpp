@@ -86,24 +86,23 @@ InboxNews ReadInbox(const ControllerParams& params, ControllerState* state, cons
     if (params.workspace) {
       TrailRecord(&params.workspace->trail, {m.position[0], m.position[1], m.position[2]});
     }
+    bool take = false;  // the leader's position
     if (m.kind == MessageKind::kDissolve) {
-      if (!state->dissolved) {
-        news.dissolve = true;
-        // the dissolve carries where the leader holds: the slot is kept relative to it
-        state->leader_position = {m.position[0], m.position[1], m.position[2]};
-        state->has_leader_position = true;
-      }
+      // the dissolve carries where the leader holds: the slot is kept relative to it
+      if (!state->dissolved) take = news.dissolve = true;
     } else if ((m.kind == MessageKind::kPosition || (params.workspace && m.kind == MessageKind::kAlive)) &&
                !state->dissolved) {
       // with planning memory a heartbeat's position (where the leader flies
       // while it avoids) moves the slot too: the trail keeps the way there
       // (docs/algorithm.md §12)
       if (!state->has_leader_position || m.sequence > state->leader_sequence) {
-        state->leader_position = {m.position[0], m.position[1], m.position[2]};
         state->leader_sequence = m.sequence;
-        state->has_leader_position = true;
-        news.goal_changed = true;
+        take = news.goal_changed = true;
       }
+    }
+    if (take) {
+      state->leader_position = {m.position[0], m.position[1], m.position[2]};
+      state->has_leader_position = true;
     }
   }
   return news;
