@@ -89,8 +89,8 @@ void Decide(const ControllerParams& params, ControllerState* state, const Contro
   }
 
   bool reached = false;
-  const Phase phase = ChoosePhase(params, state, s, at, goal, goal_changed, is_slot, &reached);
-  const Plane plane = PlaneOf(phase, params);
+  Plane plane;
+  const Phase phase = ChoosePhase(params, state, s, at, goal, goal_changed, is_slot, &reached, &plane);
   UpdateLayer(params, state, phase, s);
 
   const Mode cls = Classify(plane, s);  // (Plan's, and the message's below)
@@ -152,8 +152,13 @@ bool BeaconBlocks(const ControllerParams& params, const ControllerInput& input, 
 void InFlightReflex(const ControllerParams& params, ControllerState* state, const ControllerInput& input) {
   const Vec3 delta = state->target - input.position;
   int travel = -1;
+  Real along = 0.0f;  // m, left of the move in its direction
   for (int d = 0; d < kDirCount; ++d) {
-    if (delta[AxisOf(static_cast<Dir>(d))] * SignOf(static_cast<Dir>(d)) > kEps) travel = d;
+    const Real toward = delta[AxisOf(static_cast<Dir>(d))] * SignOf(static_cast<Dir>(d));
+    if (toward > kEps) {
+      travel = d;
+      along = toward;
+    }
   }
   bool abort = false;
   for (int d = 0; d < kDirCount && travel >= 0 && !abort && !state->returning; ++d) {
@@ -161,7 +166,6 @@ void InFlightReflex(const ControllerParams& params, ControllerState* state, cons
     if (!ActiveReading(params, reading)) continue;
     const Dir dir = static_cast<Dir>(d);
     if (d == travel) {
-      const Real along = delta[AxisOf(dir)] * SignOf(dir);
       abort = reading < params.block_distance_m - (params.step_m - along) - kEps;
     } else if (dir != Opposite(static_cast<Dir>(travel))) {
       abort = reading < params.keep_out_m - kEps;

@@ -225,12 +225,13 @@ TRIFLOCK_SMALL const GreedyMoves& Greedy(const ControllerParams& params, const P
 }
 
 // The search phase for a UAV at `at` flying to `goal` (docs/algorithm.md §3),
-// with its progress bookkeeping; sets *reached when the goal is reached in
-// both planes. (Inline: every decision runs it. Always: it has one caller, and
-// built for size the inliner may leave an out-of-line copy, 450 bytes more.)
+// with its progress bookkeeping; sets *plane to the phase's search plane and
+// *reached when the goal is reached in both planes. (Inline: every decision
+// runs it. Always: it has one caller, and built for size the inliner may leave
+// an out-of-line copy, 450 bytes more.)
 [[gnu::always_inline]] inline Phase ChoosePhase(const ControllerParams& params, ControllerState* state,
                                                 const Perception& s, Vec3 at, Vec3 goal, bool goal_changed,
-                                                bool is_slot, bool* reached) {
+                                                bool is_slot, bool* reached, Plane* plane) {
   // phases: XY search until within accuracy in XY, then YZ search
   const Real dx = goal.x - at.x;
   const Real dy = goal.y - at.y;
@@ -245,10 +246,8 @@ TRIFLOCK_SMALL const GreedyMoves& Greedy(const ControllerParams& params, const P
   auto done_in = [&](Phase ph, Real dist2) {
     if (dist2 > acc2) return false;
     if (ph == Phase::kXY) return x_settled;
-    Dir best = Dir::kFront;
-    Dir any_best = Dir::kFront;
-    bool any = false;
-    return !GreedyMove(params, PlaneOf(ph, params), s, at, goal, &best, &any, &any_best);
+    GreedyMoves moves;
+    return !Greedy(params, PlaneOf(ph, params), s, at, goal, &moves).found;
   };
   const bool xy_done = done_in(Phase::kXY, dx * dx + dy * dy);
   // (the YZ search's test, a greedy move, only where its answer counts: the goal
@@ -280,7 +279,8 @@ TRIFLOCK_SMALL const GreedyMoves& Greedy(const ControllerParams& params, const P
   }
 
   // progress bookkeeping for the no-livelock rule
-  const Real cost = PlaneCost(PlaneOf(phase, params), at, goal);
+  *plane = PlaneOf(phase, params);
+  const Real cost = PlaneCost(*plane, at, goal);
   if (goal_changed) {
     state->best_cost = cost;
     state->stall = 0;

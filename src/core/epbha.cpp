@@ -274,8 +274,9 @@ ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* sta
   // UAV). With a fixed goal (the team leader, or anyone after the
   // dissolve) the UAV tries the other way round once; after that, or for a
   // follower whose slot moves, plain cost descent takes over from here.
-  if (Abs(at.x - state->loop_mark.x) < kEps && Abs(at.y - state->loop_mark.y) < kEps &&
-      Abs(at.z - state->loop_mark.z) < kEps) {
+  int on_mark = 0;  // axes on which the UAV is at the loop mark, to kEps
+  while (on_mark < 3 && Abs(at[on_mark] - state->loop_mark[on_mark]) < kEps) ++on_mark;
+  if (on_mark == 3) {
     const bool static_goal = LeadsTeam(*state) || state->dissolved;
     if (static_goal && !state->loop_flipped) {
       TurnRound(state);

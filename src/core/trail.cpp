@@ -156,6 +156,7 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
   const bool over_plate =
       PlateOver(params, s, at) && slot.z > at.z + s.reading[static_cast<int>(Dir::kTop)] + params.block_distance_m;
   const bool free_to_slot = (greedy.found || !greedy.any) && !over_plate;
+  const Real to_slot = Manhattan(at, slot);
   if (t->cursor < 0) {
     // the way to the slot has just been blocked (the slot rules would start a
     // maneuver; one under way is left to finish) away from the leader's last places
@@ -169,16 +170,17 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
     ResetManeuver(state);
     t->cursor = from;
     t->blocked = 0;
-    t->engaged_m = static_cast<float>(Manhattan(at, slot));
+    t->engaged_m = static_cast<float>(to_slot);
   }
   // back beside the leader's last place, or past what blocked it, with the way
   // to the slot free: the slot rules again
-  const Real gained = t->engaged_m - Manhattan(at, slot);
+  const Real gained = t->engaged_m - to_slot;
   if (free_to_slot && (near_leader || gained > params.spacing_m)) {
     Leave(state, t, at);
     return false;
   }
-  while (OnPoint(params, s, at, TrailPoint(*t, t->cursor))) {
+  Vec3 next;  // the position flown to
+  while (OnPoint(params, s, at, next = TrailPoint(*t, t->cursor))) {
     if (t->cursor + 1 >= t->count) {
       Leave(state, t, at);
       return false;
@@ -195,7 +197,7 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
     return false;
   }
   Dir dir = Dir::kFront;
-  *out = MoveToward(params, s, at, TrailPoint(*t, t->cursor), &dir) ? Move(dir, cls) : Hover(AvoidClass(cls));
+  *out = MoveToward(params, s, at, next, &dir) ? Move(dir, cls) : Hover(AvoidClass(cls));
   return true;
 }
 
