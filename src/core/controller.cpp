@@ -50,11 +50,11 @@ Decision GoalReached(const ControllerParams& params, ControllerState* state, Rea
       state->stall = 0;
       return Hover(Mode::kCruise);
     }
-    // the team goal: the formation dissolves
+    // the team goal: the formation dissolves (and without a goal of its own
+    // the team leader is done, below)
     state->dissolved = true;
     state->next_beacon_s = now;
-    if (!params.has_individual_goal) state->goal_reached = true;
-    return Hover(params.has_individual_goal ? Mode::kCruise : Mode::kDone);
+    if (params.has_individual_goal) return Hover(Mode::kCruise);
   }
   if (state->dissolved) {
     state->goal_reached = true;

@@ -133,10 +133,11 @@ ManeuverStep ClimbStep(const ControllerParams& params, ControllerState* state, c
                        const Perception& s, const Vec3& at, const Vec3& goal) {
   const Dir climb = UpOf(plane);
   const bool crossing = state->maneuver == Maneuver::kCross;
+  const std::int16_t range_steps = StepsFor(params.sensor_range_m, params.step_m);
   if (crossing) {
     const Dir back_down = Opposite(climb);  // toward the held coordinate
     if (Active(s, back_down)) {
-      state->commit = StepsFor(params.sensor_range_m, params.step_m);  // still above the obstacle
+      state->commit = range_steps;  // still above the obstacle
     } else if (state->commit > 0) {
       --state->commit;
     }
@@ -150,7 +151,7 @@ ManeuverStep ClimbStep(const ControllerParams& params, ControllerState* state, c
     if (!Blocked(s, state->blocked) && high_enough) {
       state->maneuver = Maneuver::kCross;
       state->heading = state->blocked;
-      state->commit = StepsFor(params.sensor_range_m, params.step_m);
+      state->commit = range_steps;
       return {false, Move(state->heading, state->maneuver_mode)};
     }
   }
