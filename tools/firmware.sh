@@ -199,9 +199,9 @@ for firmware in "$size" "$build" "$release"; do
   cmake --build "$firmware" -j "$(nproc)" --target core_probe empty_probe >/dev/null
   added=$(($(flash "$firmware/core_probe.elf") - $(flash "$firmware/empty_probe.elf")))
   routines=$(arm-none-eabi-nm -S -t d "$firmware/core_probe.elf" |
-    awk '$3 ~ /^[tTwW]$/ && $4 !~ /^_ZZ?N8triflock/ && $4 != "main" { s += $2 } END { print s + 0 }')
+    awk '$3 ~ /^[tTwW]$/ && $4 !~ /^_ZZ?NK?8triflock/ && $4 != "main" { s += $2 } END { print s + 0 }')
   routines=$((routines - $(arm-none-eabi-nm -S -t d "$firmware/empty_probe.elf" |
-    awk '$3 ~ /^[tTwW]$/ && $4 !~ /^_ZZ?N8triflock/ && $4 != "main" { s += $2 } END { print s + 0 }')))
+    awk '$3 ~ /^[tTwW]$/ && $4 !~ /^_ZZ?NK?8triflock/ && $4 != "main" { s += $2 } END { print s + 0 }')))
   echo "firmware: the core's flight path adds $added bytes of flash ($firmware; $routines of them library routines)"
   if [ "$firmware" = "$size" ] && [ "$added" -gt 16384 ]; then
     echo "firmware: the size build's flight path is over its 16 KiB of flash ($added bytes of 16384)" >&2
