@@ -29,6 +29,14 @@ add_test(NAME golden_hashes_memoryless COMMAND ${PROJECT_SOURCE_DIR}/tools/golde
          --hashes ${PROJECT_SOURCE_DIR}/tests/golden/hashes-memoryless.txt $<TARGET_FILE:triflock>)
 set_tests_properties(golden_hashes_memoryless PROPERTIES TIMEOUT 600)
 
+# tools/sweep-diff.py, the comparison of two sweeps (docs/worlds.md, "Comparing two controllers"),
+# on small sweeps the test writes itself (the standard library only)
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME sweep_diff COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep_diff_test.py)
+  set_tests_properties(sweep_diff PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
+
 # the Python module's tests (tests/python, docs/python.md), when the module is built and
 # Debian's pytest is found (python3-pytest; the quick start installs it)
 if(TARGET _triflock)
