@@ -247,21 +247,22 @@ ManeuverStep FollowManeuver(const ControllerParams& params, ControllerState* sta
     return {true, {}};
   }
   // a follower close to its slot settles for it: the residual is formation
-  // error, and the slot moves on with the leader anyway. Nor does a
-  // follower follow anything (two followers following each other drift
-  // off together) farther than four spacings from where it began.
-  // After the dissolve a follower's slot is fixed: one that has followed
-  // an obstacle more than eight spacings from where it met it without
-  // getting closer has likely taken the long way round (toward a dead end
-  // or along the arena's faces); it turns and tries the other way, once
+  // error, and the slot moves on with the leader anyway
   if (is_slot && !state->dissolved && WithinSpacing(params, at, goal)) {
     ResetManeuver(state);
     return {false, Hover(Mode::kWait)};
   }
+  // how far a follower follows from where it met the obstacle. Before the
+  // dissolve, four spacings: it follows nothing farther (two followers
+  // following each other drift off together), and plain cost descent takes
+  // over. After it the slot is fixed: one that has followed an obstacle more
+  // than eight spacings without getting closer has likely taken the long way
+  // round (toward a dead end or along the arena's faces); it turns and tries
+  // the other way, once
   if (is_slot && (!state->dissolved || !state->loop_flipped)) {
     const Vec3 away = at - state->hit_point;
-    const Real spacings = state->dissolved ? 64.0f : 16.0f;  // (squared)
-    if (Dot(away, away) > spacings * params.spacing_m * params.spacing_m) {
+    const Real reach2 = state->dissolved ? 64.0f : 16.0f;  // (eight or four spacings, squared)
+    if (Dot(away, away) > reach2 * params.spacing_m * params.spacing_m) {
       if (state->dissolved) {
         TurnRound(state);
       } else {
