@@ -576,6 +576,40 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     *out = Hover(Mode::kWait);
     return true;
   }
+  // an opening overhead: a plate seen at the last kOpeningRun decisions (not
+  // a pillar's edge the upward cone grazed in passing), nothing seen up after
+  // a move along x or y (not after a hover: what went was another UAV), and
+  // the goal higher than any plate the upward sensor could have seen: the
+  // held altitude becomes the goal's, and the UAV climbs through it
+  // (docs/algorithm.md §12, "An opening overhead")
+  const Vec3 moved = at - state->origin;
+  const bool opening = may_prove && link.plate_run >= kOpeningRun && !s.active[static_cast<int>(Dir::kTop)] &&
+                       Abs(moved.z) < kEps && Abs(moved.x) + Abs(moved.y) > kEps &&
+                       goal.z > at.z + params.sensor_range_m;
+  // (a plate is level: flown along at one altitude, its reading stays the
+  // same, to a 250th of the range, and the run grows only then; other UAVs
+  // overhead in a crowd come and go at other distances, and so does a plate's
+  // edge as the UAV leaves it)
+  const bool plate = PlateOver(params, s, at);
+  const std::uint8_t up =
+      plate ? static_cast<std::uint8_t>(s.reading[static_cast<int>(Dir::kTop)] / params.sensor_range_m * 250.0f)
+            : std::uint8_t{0};
+  if (!plate) {
+    link.plate_run = 0;
+  } else if (link.plate_run == 0 || (up <= link.plate_at + 1 && up + 1 >= link.plate_at)) {
+    if (link.plate_run < kOpeningRun) ++link.plate_run;
+  }
+  link.plate_at = up;
+  if (opening) {
+    if (link.plan && link.plan->engaged) Disengage(state, link, 0);
+    state->hold_z = goal.z;
+    state->stall = 0;
+    link.since_best = 0;
+    ResetManeuver(state);
+    if (Blocked(s, Dir::kTop)) return false;
+    *out = Move(Dir::kTop, cls);
+    return true;
+  }
   const float left_m = static_cast<float>(Abs(goal.x - at.x) + Abs(goal.y - at.y) + Abs(goal.z - at.z));
   const Vec3 goal_f{static_cast<float>(goal.x), static_cast<float>(goal.y), static_cast<float>(goal.z)};
   if (!(Vec3{link.goal[0], link.goal[1], link.goal[2]} == goal_f)) {  // a new goal

@@ -494,6 +494,25 @@ TEST(Scenarios, UnderAPlateTheMapSweepsWhereItSeesThePlate) {
   EXPECT_EQ(FlyMemoryless(scenario)["goals_reached"].get<int>(), 0);
 }
 
+// An opening overhead (docs/algorithm.md §12): flying under a plate it sees,
+// the leader passes under an opening in the plate with its goal higher and
+// climbs through it at once, over the plate (top 1.99 m) above the strip of
+// openings within 25 s and everyone at the goals within 60 s of 200 (flying
+// on to the far wall, its map swept the plate: over it at 79 s, all at 105 s).
+TEST(Scenarios, AnOpeningOverheadIsTakenWhenTheGoalIsHigher) {
+  const fs::path dir = FlyTestFlight("opening-overhead-3", 3);
+  double over = -1;  // when the leader first rose above the plate over the strip
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 0 && row.x > 7.9 && row.x < 9.7 && row.z > 1.99 + 0.1) {
+      over = row.t;
+      break;
+    }
+  }
+  EXPECT_GT(over, 0.0);
+  EXPECT_LT(over, 25.0);
+  EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 60.0);
+}
+
 // A ceiling 0.8 m over the leader's cruise altitude, out of its upward
 // sensor's reach, and a wall closing its lower level (docs/algorithm.md §12,
 // "Climbing first"): stalled at that wall with nothing overhead, the leader

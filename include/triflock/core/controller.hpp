@@ -170,6 +170,8 @@ struct PlanMapLink {
   std::int16_t rest = 0;        // decisions left to the reactive rules after the map gave up
   std::int16_t since_best = 0;  // decisions since `best_m` last fell
   bool wants = false;           // asks the caller for `plan`
+  std::uint8_t plate_run = 0;   // decisions in a row with a plate overhead (an opening: docs/algorithm.md §12)
+  std::uint8_t plate_at = 0;    // 2 mm, the upward reading at the last of them (a plate is level)
 };
 
 struct ControllerWorkspace {
