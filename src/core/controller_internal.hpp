@@ -396,11 +396,12 @@ inline bool MaySettle(const ControllerState& state, bool is_slot) {
   return is_slot && state.dissolved && state.maneuver != Maneuver::kNone && state.stall >= kSettleStall;
 }
 
-// Followers catch up at boosted speed when away from their slot.
+// Followers catch up at boosted speed when away from their slot; with planning
+// memory after the dissolve too, to the slot they hold (docs/algorithm.md §5).
 inline void Boost(const ControllerParams& params, ControllerState* state, Vec3 at, Vec3 goal, bool is_slot,
                   Decision* decision) {
   state->boosting = false;
-  if (is_slot && decision->move && !state->dissolved) {
+  if (is_slot && decision->move && (!state->dissolved || params.workspace)) {
     const Vec3 delta = goal - at;
     if (Dot(delta, delta) > params.slot_tolerance_m * params.slot_tolerance_m) {
       state->boosting = true;

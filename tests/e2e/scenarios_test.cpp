@@ -363,6 +363,16 @@ TEST(Scenarios, DissolvedFollowersBehindAZigzagReachTheirSlots) {
   EXPECT_EQ(FlyMemoryless(TestFlight("zigzag-dissolve-15"))["goals_reached"].get<int>(), 2);  // the paper's rules
 }
 
+// After the dissolve (docs/algorithm.md §5, "Mission end"), with planning
+// memory, a follower far from the slot it holds boosts there as it did to its
+// moving slot: in late-followers-15 six UAVs are 20 m behind when the team
+// goal is reached at 168 s; they boost on, and all fifteen are at their goals
+// by 280 s of 310 (at cruise speed one was still on its way at 310 s).
+TEST(Scenarios, DissolvedFollowersBoostToTheSlotsTheyHold) {
+  const fs::path dir = FlyTestFlight("late-followers-15", 15);
+  EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 280.0);
+}
+
 // Dissolved followers plan with a map of their own (docs/algorithm.md §12):
 // after the team goal, UAVs whose held slots lie behind walls stall there and
 // map as a leader does; the report lists their maps. (settle-x-5's followers
