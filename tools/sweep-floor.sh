@@ -8,8 +8,8 @@
 #   tools/sweep-floor.sh [TRIFLOCK_BINARY]     (default build/triflock)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-floor=166          # of 200: the default controller of this commit (EPBHA with planning memory and map; memoryless: 133; 162 before dissolved followers boosted to their held slots, docs/algorithm.md §5; 160 before the wall ahead was presumed under a plate, docs/algorithm.md §12, "Under a plate"; 163 before it was after the dissolve too; 164 before the opening overhead, §12, which loses two of these flights and wins two of the 1,004 of docs/worlds.md)
-beacon_floor=182   # of 200 with --set comms.beacon_hz=10 (176 before dissolved followers boosted to their held slots; 171 before the wall ahead was presumed under a plate, docs/algorithm.md §12; 175 before it was after the dissolve too), which must also keep every UAV from touching another
+floor=166          # of 200: the default controller of this commit (EPBHA with planning memory and map; memoryless: 133; 162 before dissolved followers boosted to their held slots, docs/algorithm.md §5; 164 before the opening overhead, §12, which loses two of these flights and wins two of the 1,004 of docs/worlds.md; 163 before the wall ahead was presumed under a plate after the dissolve too, and 160 before it was at all, docs/algorithm.md §12, "Under a plate")
+beacon_floor=182   # of 200 with --set comms.beacon_hz=10 (176 before dissolved followers boosted to their held slots; 175 before the wall ahead was presumed under a plate after the dissolve too, and 171 before it was at all, docs/algorithm.md §12), which must also keep every UAV from touching another
 bin=${1:-build/triflock}
 work=$(mktemp -d /tmp/triflock-floor.XXXXXX)
 trap 'rm -rf "$work"' EXIT

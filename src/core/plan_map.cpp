@@ -643,7 +643,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // rules never look for an opening overhead (after the dissolve too: a
     // follower left under a plate would sweep the wall ahead to the end)
     const bool blocked = WayBlocked(params, s, at, goal);
-    const bool boxed = blocked && PlateOver(params, s, at);
+    const bool boxed = blocked && plate;
     if (state->stall < kMapStall && link.since_best < kMapNoBest && !boxed) return false;
     // a dissolved follower: the map is its last resort, and within a spacing
     // of its slot it settles by the slot rules (SettleAtSlot). Under a plate it
@@ -703,7 +703,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
   }
 
   if (m.search == kSearchReady && Label(m, own) != kUnreached) {
-    const bool under = PlateOver(params, s, at);
+    const bool under = plate;
     for (int tries = 0; tries < kDirCount + 1; ++tries) {
       if (m.next < 0) {
         m.next = Downhill(params, m, own);

@@ -171,7 +171,7 @@ struct PlanMapLink {
   std::int16_t since_best = 0;  // decisions since `best_m` last fell
   bool wants = false;           // asks the caller for `plan`
   std::uint8_t plate_run = 0;   // decisions in a row with a plate overhead (an opening: docs/algorithm.md §12)
-  std::uint8_t plate_at = 0;    // 2 mm, the upward reading at the last of them (a plate is level)
+  std::uint8_t plate_at = 0;    // the upward reading at the last of them, in 250ths of the range (a plate is level)
 };
 
 struct ControllerWorkspace {
