@@ -8,7 +8,7 @@
 #   tools/sweep-floor.sh [TRIFLOCK_BINARY]     (default build/triflock)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-floor=166          # of 200: the default controller of this commit (EPBHA with planning memory and map; memoryless: 133; 162 before dissolved followers boosted to their held slots, docs/algorithm.md §5; 164 before the opening overhead, §12, which loses two of these flights and wins two of the 1,004 of docs/worlds.md; 163 before the wall ahead was presumed under a plate after the dissolve too, and 160 before it was at all, docs/algorithm.md §12, "Under a plate")
+floor=165          # of 200: the default controller of this commit (EPBHA with planning memory and map; memoryless: 133; 166 before the vertical probe, docs/algorithm.md §12, which loses two of these flights to UAV–UAV contacts in the blind spots (the beacons close them) and one to time, wins two, and wins 14 of the 1,004 of docs/worlds.md; 162 before dissolved followers boosted to their held slots, docs/algorithm.md §5; 164 before the opening overhead, §12, which loses two of these flights and wins two of the 1,004 of docs/worlds.md; 163 before the wall ahead was presumed under a plate after the dissolve too, and 160 before it was at all, docs/algorithm.md §12, "Under a plate")
 beacon_floor=182   # of 200 with --set comms.beacon_hz=10 (176 before dissolved followers boosted to their held slots; 175 before the wall ahead was presumed under a plate after the dissolve too, and 171 before it was at all, docs/algorithm.md §12), which must also keep every UAV from touching another
 bin=${1:-build/triflock}
 work=$(mktemp -d /tmp/triflock-floor.XXXXXX)

@@ -442,6 +442,7 @@ bool TrailStep(const ControllerParams& params, ControllerState* state, const Pla
 // The planning map (plan_map.cpp, docs/algorithm.md §12), in the UAV's ControllerWorkspace.
 inline constexpr std::int32_t kMapStall = 50;        // decisions without progress before the map takes over
 inline constexpr std::int16_t kMapNoBest = 200;      // ... or decisions without flying nearer than ever
+inline constexpr std::uint8_t kProbeLook = 5;       // steps up a probe first looks for a plate
 inline constexpr std::uint8_t kOpeningRun = 6;      // decisions under a plate before a quiet upward sensor is an opening
 inline constexpr float kMapProgressM = 0.05f;        // m, nearer than ever by at least this
 inline constexpr Real kMapNearSpacings = 3.0f;       // spacings from its slot within which a dissolved follower's map waits

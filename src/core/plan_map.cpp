@@ -618,6 +618,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     link.goal[2] = static_cast<float>(goal.z);
     link.best_m = left_m;
     link.since_best = 0;
+    link.probe = 0;
     if (link.plan) {  // a new distance field
       link.plan->goal_cell = -1;
       link.plan->search = kSearchIdle;
@@ -629,6 +630,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     if (left_m < link.best_m - kMapProgressM) {
       link.best_m = left_m;
       link.since_best = 0;
+      link.probe = 0;
     } else if (link.since_best < kMapNoBest) {
       ++link.since_best;
     }
@@ -656,14 +658,55 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     if (!may_prove && ((link.since_best < kMapNoBest && (!boxed || near)) || WithinSpacing(params, at, goal))) {
       return false;
     }
-    // nothing overhead and the way toward the goal blocked: climb first, to see
-    // whether a plate is over the UAV, or the top of what blocks it (not into
-    // a neighbour's way: the beacons block it, and the climb would be asked
-    // for again at every decision)
-    if (blocked && (may_prove || !near) && !s.active[static_cast<int>(Dir::kTop)] && !Blocked(s, Dir::kTop) &&
-        at.z + params.block_distance_m < params.arena_max.z) {
-      *out = Move(Dir::kTop, cls);
-      return true;
+    // nothing overhead and the way toward the goal blocked: the vertical probe
+    // (docs/algorithm.md §12, "The vertical probe"), a step a decision. Up
+    // kProbeLook steps first, to see whether a plate is over the UAV (then the
+    // map takes over at its third tier); then toward the goal's altitude (down
+    // when the goal is lower, else up), to the floor or the arena's top; then
+    // the other way, once: the top of what blocks it, or its bottom (a
+    // ceiling's upper level is closed by a wall from the plate to the arena's
+    // top). Where the probe no longer sees the way blocked, the map takes over
+    // from there. A probe that found the face closed from floor to top makes
+    // the next one a climb only (walls and corridors close the whole height);
+    // one that found a way makes the next one whole again. A UAV probes again
+    // only once it has flown nearer the goal than ever. Never into a
+    // neighbour's way: the beacons block it, and the move would be asked for
+    // again at every decision.
+    if (!blocked && link.probe != 0 && link.probe != 3) link.probe_closed = false;  // the probe found a way
+    if (blocked && (may_prove || !near) && !plate && link.probe != 3) {
+      if (link.probe == 0) {
+        link.probe = link.probe_closed ? 2 : 4;  // after a face closed from floor to top: a climb only
+        link.probe_steps = 0;
+      }
+      if (link.probe == 4) {
+        if (link.probe_steps < kProbeLook && at.z + params.block_distance_m < params.arena_max.z &&
+            !Blocked(s, Dir::kTop)) {
+          ++link.probe_steps;
+          *out = Move(Dir::kTop, cls);
+          return true;
+        }
+        link.probe = goal.z < at.z - params.block_distance_m ? -1 : 1;
+      }
+      for (int leg = 0; leg < 2; ++leg) {
+        const bool down = link.probe < 0;
+        const Dir v = down ? Dir::kBottom : Dir::kTop;
+        const bool room = down ? at.z - params.block_distance_m > params.arena_min.z
+                               : at.z + params.block_distance_m < params.arena_max.z;
+        // (what the sensor that way sees, but for the arena's floor or top)
+        const Real r = s.reading[static_cast<int>(v)];
+        const bool seen = s.active[static_cast<int>(v)] &&
+                          (down ? at.z - r > params.arena_min.z + params.step_m : at.z + r < params.arena_max.z - params.step_m);
+        if (room && !seen && !Blocked(s, v)) {
+          *out = Move(v, cls);
+          return true;
+        }
+        if (link.probe == 2 || link.probe == -2) {
+          link.probe = 3;  // both ways tried: the map
+          link.probe_closed = true;
+          break;
+        }
+        link.probe = static_cast<std::int8_t>(down ? 2 : -2);  // the other way, once
+      }
     }
     if (!link.plan) {
       link.wants = true;  // the caller hands the map over before the next tick

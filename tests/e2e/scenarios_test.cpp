@@ -504,6 +504,40 @@ TEST(Scenarios, UnderAPlateTheMapSweepsWhereItSeesThePlate) {
   EXPECT_EQ(FlyMemoryless(scenario)["goals_reached"].get<int>(), 0);
 }
 
+// The first time the leader is under the plate of a ceiling: x in (x0, x1), below z.
+double FirstUnder(const fs::path& dir, double x0, double x1, double z) {
+  for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
+    if (row.id == 0 && row.x > x0 && row.x < x1 && row.z < z) return row.t;
+  }
+  return -1;
+}
+
+// The vertical probe (docs/algorithm.md §12): blocked by a ceiling's edge and
+// the wall over it, with its goal lower, the leader probes down toward the
+// goal's altitude and flies in under the plate (underside 1.7 m) by 70 s
+// (55 s; it climbed to the arena's top and swept the wall up there before:
+// 96 s), everyone at the goals by 160 s of 210 (131; 203 before).
+TEST(Scenarios, AStalledLeaderProbesTowardTheGoalsAltitude) {
+  const fs::path dir = FlyTestFlight("entry-wall-3", 3);
+  const double under = FirstUnder(dir, 3.6, 8.2, 1.7);
+  EXPECT_GT(under, 0.0);
+  EXPECT_LT(under, 70.0);
+  EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 160.0);
+}
+
+// ... and climbs first where the goal is not lower: at the second ceiling's
+// wall the climb meets the arena's top, the probe goes the other way, down
+// past the plate (underside 2.0 m), and the leader is under it by 100 s (87;
+// 130 when it swept the wall at the top), everyone at the goals by 160 s of
+// 250 (133; 197 before).
+TEST(Scenarios, AProbeThatMeetsTheArenasTopGoesTheOtherWay) {
+  const fs::path dir = FlyTestFlight("entry-wall-climbed-3", 3);
+  const double under = FirstUnder(dir, 11.2, 18.0, 2.0);
+  EXPECT_GT(under, 0.0);
+  EXPECT_LT(under, 100.0);
+  EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 160.0);
+}
+
 // An opening overhead (docs/algorithm.md §12): flying under a plate it sees,
 // the leader passes under an opening in the plate with its goal higher and
 // climbs through it at once, over the plate (top 1.99 m) above the strip of
