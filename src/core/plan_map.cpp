@@ -694,8 +694,8 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
                                : at.z + params.block_distance_m < params.arena_max.z;
         // (what the sensor that way sees, but for the arena's floor or top)
         const Real r = s.reading[static_cast<int>(v)];
-        const bool seen = s.active[static_cast<int>(v)] &&
-                          (down ? at.z - r > params.arena_min.z + params.step_m : at.z + r < params.arena_max.z - params.step_m);
+        const bool seen = s.active[static_cast<int>(v)] && (down ? at.z - r > params.arena_min.z + params.step_m
+                                                                  : at.z + r < params.arena_max.z - params.step_m);
         if (room && !seen && !Blocked(s, v)) {
           *out = Move(v, cls);
           return true;
