@@ -32,6 +32,11 @@ constexpr std::uint8_t kSearchReady = 2;    // the UAV's cell is reached: descen
 constexpr std::uint8_t kSearchForget = 3;   // forget the marks, then search anew
 constexpr std::uint8_t kSearchWide = 4;     // search anew breadth-first
 constexpr std::uint8_t kSearchPresume = 5;  // under a plate, boxed: PresumeAhead, then search
+// PlanMapLink::probe, the vertical probe before the map (MapStep): +1 / -1 up /
+// down toward the goal's altitude, +2 / -2 the other way
+constexpr std::int8_t kProbeIdle = 0;
+constexpr std::int8_t kProbeDone = 3;     // both ways flown: the map
+constexpr std::int8_t kProbeLooking = 4;  // up kProbeLook steps, for a plate overhead
 constexpr std::uint8_t kUnreached = 3;
 constexpr std::uint8_t kMarked = 4;
 constexpr std::uint8_t kSuspect = 8;
@@ -618,7 +623,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     link.goal[2] = static_cast<float>(goal.z);
     link.best_m = left_m;
     link.since_best = 0;
-    link.probe = 0;
+    link.probe = kProbeIdle;
     if (link.plan) {  // a new distance field
       link.plan->goal_cell = -1;
       link.plan->search = kSearchIdle;
@@ -630,7 +635,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     if (left_m < link.best_m - kMapProgressM) {
       link.best_m = left_m;
       link.since_best = 0;
-      link.probe = 0;
+      link.probe = kProbeIdle;
     } else if (link.since_best < kMapNoBest) {
       ++link.since_best;
     }
@@ -672,13 +677,13 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
     // only once it has flown nearer the goal than ever. Never into a
     // neighbour's way: the beacons block it, and the move would be asked for
     // again at every decision.
-    if (!blocked && link.probe != 0 && link.probe != 3) link.probe_closed = false;  // the probe found a way
-    if (blocked && (may_prove || !near) && !plate && link.probe != 3) {
-      if (link.probe == 0) {
-        link.probe = link.probe_closed ? 2 : 4;  // after a face closed from floor to top: a climb only
+    if (!blocked && link.probe != kProbeIdle && link.probe != kProbeDone) link.probe_closed = false;  // a way found
+    if (blocked && (may_prove || !near) && !plate && link.probe != kProbeDone) {
+      if (link.probe == kProbeIdle) {
+        link.probe = link.probe_closed ? 2 : kProbeLooking;  // after a face closed from floor to top: a climb only
         link.probe_steps = 0;
       }
-      if (link.probe == 4) {
+      if (link.probe == kProbeLooking) {
         if (link.probe_steps < kProbeLook && at.z + params.block_distance_m < params.arena_max.z &&
             !Blocked(s, Dir::kTop)) {
           ++link.probe_steps;
@@ -701,7 +706,7 @@ bool MapStep(const ControllerParams& params, ControllerState* state, const Perce
           return true;
         }
         if (link.probe == 2 || link.probe == -2) {
-          link.probe = 3;  // both ways tried: the map
+          link.probe = kProbeDone;
           link.probe_closed = true;
           break;
         }

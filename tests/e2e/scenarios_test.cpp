@@ -504,12 +504,21 @@ TEST(Scenarios, UnderAPlateTheMapSweepsWhereItSeesThePlate) {
   EXPECT_EQ(FlyMemoryless(scenario)["goals_reached"].get<int>(), 0);
 }
 
-// The first time the leader is under the plate of a ceiling: x in (x0, x1), below z.
-double FirstUnder(const fs::path& dir, double x0, double x1, double z) {
+// Flies a test flight and expects its leader under the plate of a ceiling (x
+// in (x0, x1), below z) before `under_by` s, and everyone done before `done_by`.
+void ExpectUnderThePlateBy(const std::string& name, double x0, double x1, double z, double under_by,
+                           double done_by) {
+  const fs::path dir = FlyTestFlight(name, 3);
+  double under = -1;
   for (const Row& row : ReadTrajectory(dir / "trajectory.csv")) {
-    if (row.id == 0 && row.x > x0 && row.x < x1 && row.z < z) return row.t;
+    if (row.id == 0 && row.x > x0 && row.x < x1 && row.z < z) {
+      under = row.t;
+      break;
+    }
   }
-  return -1;
+  EXPECT_GT(under, 0.0) << name;
+  EXPECT_LT(under, under_by) << name;
+  EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), done_by) << name;
 }
 
 // The vertical probe (docs/algorithm.md §12): blocked by a ceiling's edge and
@@ -518,11 +527,7 @@ double FirstUnder(const fs::path& dir, double x0, double x1, double z) {
 // (55 s; it climbed to the arena's top and swept the wall up there before:
 // 96 s), everyone at the goals by 160 s of 210 (131; 203 before).
 TEST(Scenarios, AStalledLeaderProbesTowardTheGoalsAltitude) {
-  const fs::path dir = FlyTestFlight("entry-wall-3", 3);
-  const double under = FirstUnder(dir, 3.6, 8.2, 1.7);
-  EXPECT_GT(under, 0.0);
-  EXPECT_LT(under, 70.0);
-  EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 160.0);
+  ExpectUnderThePlateBy("entry-wall-3", 3.6, 8.2, 1.7, 70.0, 160.0);
 }
 
 // ... and climbs first where the goal is not lower: at the second ceiling's
@@ -531,11 +536,7 @@ TEST(Scenarios, AStalledLeaderProbesTowardTheGoalsAltitude) {
 // 130 when it swept the wall at the top), everyone at the goals by 160 s of
 // 250 (133; 197 before).
 TEST(Scenarios, AProbeThatMeetsTheArenasTopGoesTheOtherWay) {
-  const fs::path dir = FlyTestFlight("entry-wall-climbed-3", 3);
-  const double under = FirstUnder(dir, 11.2, 18.0, 2.0);
-  EXPECT_GT(under, 0.0);
-  EXPECT_LT(under, 100.0);
-  EXPECT_LT(ReadJson(dir / "metrics.json")["completion_time_s"].get<double>(), 160.0);
+  ExpectUnderThePlateBy("entry-wall-climbed-3", 11.2, 18.0, 2.0, 100.0, 160.0);
 }
 
 // An opening overhead (docs/algorithm.md §12): flying under a plate it sees,

@@ -172,9 +172,7 @@ struct PlanMapLink {
   bool wants = false;           // asks the caller for `plan`
   std::uint8_t plate_run = 0;   // decisions in a row with a plate overhead (an opening: docs/algorithm.md §12)
   std::uint8_t plate_at = 0;    // the upward reading at the last of them, in 250ths of the range (a plate is level)
-  // the vertical probe before the map (docs/algorithm.md §12): 0 none; 4 looking up for a plate;
-  // +1 / -1 up / down toward the goal's altitude; +2 / -2 the other way; 3 done
-  std::int8_t probe = 0;
+  std::int8_t probe = 0;         // the vertical probe before the map (docs/algorithm.md §12; its states: plan_map.cpp)
   std::uint8_t probe_steps = 0;  // steps of the look up
   bool probe_closed = false;     // the last probe found the face closed from floor to top
 };
